@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)  # Debian 12
+project(pmloci VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(PMLOCI_BUILD_TESTS "Build tests" ${PROJECT_IS_TOP_LEVEL})
+option(PMLOCI_BUILD_BENCHMARKS "Build benchmarks (tests/bench)" ${PROJECT_IS_TOP_LEVEL})
+option(PMLOCI_BUILD_SYMBOLIC "GiNaC generators" ON)
+option(PMLOCI_BUILD_CLI "Build the pmloci command-line tool" ON)
+
+# Dependencies: Debian -dev packages only (see README, dependency table).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+if(PMLOCI_BUILD_SYMBOLIC)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
+endif()
+if(PMLOCI_BUILD_CLI)
+  find_package(CLI11 2.1 REQUIRED)
+endif()
+
+# Warnings as a PRIVATE interface target, never global flags.
+add_library(pmloci_warnings INTERFACE)
+target_compile_options(pmloci_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+
+set(PMLOCI_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
+
+add_subdirectory(geometry)
+add_subdirectory(loci)
+add_subdirectory(plotting)
+if(PMLOCI_BUILD_SYMBOLIC)
+  add_subdirectory(symbolic)
+endif()
+if(PMLOCI_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+
+add_library(pmloci_all INTERFACE)
+target_link_libraries(pmloci_all INTERFACE pmloci::geometry pmloci::loci pmloci::plotting)
+add_library(pmloci::pmloci ALIAS pmloci_all)
+
+if(PMLOCI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,41 @@
+#pragma once
+/// \file mechanism_io.hpp
+/// Reading and writing mechanism description files (JSON). The format is documented in
+/// data/README.md. Validation is strict: unknown keys, wrong types, non-finite numbers,
+/// non-positive lengths, impossible legs (l5 <= l2), coincident attachment points, unknown joint
+/// names and wrong actuated-joint counts are errors naming the JSON path and the expected form.
+
+#include <stdexcept>
+#include <string>
+
+#include "geometry/mechanism.hpp"
+
+namespace pmloci::geometry {
+
+/// Error in a mechanism file. what() reads "<file>: <json path>: <problem>; expected <form>".
+class MechanismFileError : public std::runtime_error {
+ public:
+  MechanismFileError(const std::string& file, const std::string& path, const std::string& message);
+  const std::string& file() const { return file_; }
+  /// JSON path of the offending value, e.g. "/legs/2/l5" ("" for the whole document).
+  const std::string& json_path() const { return path_; }
+
+ private:
+  std::string file_;
+  std::string path_;
+};
+
+/// Maximum size of a mechanism file [bytes]; larger files are rejected before parsing.
+inline constexpr std::size_t kMaxMechanismFileBytes = 1 << 20;
+
+/// Loads and validates a mechanism file. @throws MechanismFileError.
+Mechanism load_mechanism(const std::string& path);
+
+/// Parses and validates mechanism JSON text; `origin` names the source in messages.
+/// @throws MechanismFileError.
+Mechanism parse_mechanism(const std::string& text, const std::string& origin = "<string>");
+
+/// Writes the general (per-leg) form in `units` as JSON text; parse_mechanism() reads it back.
+std::string mechanism_to_json(const Mechanism& m, const Units& units);
+
+}  // namespace pmloci::geometry

@@ -1,0 +1,5 @@
+# Benchmarks: built with the tests, never run by the test command. Run: build/tests/bench/pmloci_bench
+find_package(benchmark REQUIRED)
+add_executable(pmloci_bench kinematics_bench.cpp)
+target_link_libraries(pmloci_bench PRIVATE pmloci::geometry benchmark::benchmark pmloci_warnings)
+target_compile_definitions(pmloci_bench PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
