@@ -1,0 +1,25 @@
+#pragma once
+/// \file commands.hpp
+/// The subcommands of the `pmloci` tool. Each add_*_command() registers one subcommand with its
+/// options and a callback that does the work; the callback throws CliError (common.hpp) for
+/// bad input (exit 2) and runtime failures (exit 1).
+
+#include <CLI/CLI.hpp>
+
+namespace pmloci::cli {
+
+/// `pmloci ik MECH.json (--pose ... | --poses FILE.csv)`: inverse kinematics (thesis, section 2.1).
+void add_ik_command(CLI::App& app);
+
+/// `pmloci jacobian MECH.json (--pose ... | --poses FILE.csv)`: Jacobians J, A, B, determinants,
+/// dexterity, Plücker lines, passive Jacobians (thesis, section 2.2, chapter 4).
+void add_jacobian_command(CLI::App& app);
+
+/// `pmloci fk MECH.json --method newton|encoders ...`: forward kinematics (thesis, section 2.3).
+void add_fk_command(CLI::App& app);
+
+/// `pmloci analyze [MECH.json] [--out DIR]`: IK, det J and dexterity over a fixed list of poses of
+/// the workspace, written to DIR/analysis.json with a table on stdout.
+void add_analyze_command(CLI::App& app);
+
+}  // namespace pmloci::cli
