@@ -1,4 +1,7 @@
-# pmloci::loci: workspaces and singularity loci (to come). Depends on pmloci::geometry only.
-add_library(pmloci_loci INTERFACE)
+# pmloci::loci: workspaces and singularity loci. Depends on pmloci::geometry only; compiles the
+# checked-in generated kernels of generated/.
+add_library(pmloci_loci STATIC type2_locus.cpp)
 add_library(pmloci::loci ALIAS pmloci_loci)
-target_link_libraries(pmloci_loci INTERFACE pmloci::geometry)
+target_include_directories(pmloci_loci PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)
+target_link_libraries(pmloci_loci PUBLIC pmloci::geometry PRIVATE pmloci_warnings)

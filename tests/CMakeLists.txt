@@ -12,6 +12,10 @@ target_compile_definitions(pmloci_geometry_tests PRIVATE PMLOCI_DATA_DIR="${PMLO
 gtest_discover_tests(pmloci_geometry_tests TEST_PREFIX "geometry." PROPERTIES LABELS "geometry")
 
 add_subdirectory(geometry/exact)
+add_subdirectory(loci)
+if(PMLOCI_BUILD_SYMBOLIC)
+  add_subdirectory(symbolic)
+endif()
 
 if(PMLOCI_BUILD_CLI)
   add_subdirectory(cli)

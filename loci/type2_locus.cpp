@@ -1,0 +1,164 @@
+#include "loci/type2_locus.hpp"
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "geometry/check.hpp"
+#include "geometry/orientation.hpp"
+#include "loci/generated/type2_family.gen.hpp"
+
+namespace pmloci::loci {
+
+namespace gen = generated;
+
+EulerCosSin euler_cos_sin(const Eigen::Matrix3d& Q) {
+  const geometry::EulerAngles e = geometry::euler_from_rotation(Q).angles;
+  return {std::cos(e.phi),   std::sin(e.phi), std::cos(e.theta),
+          std::sin(e.theta), std::cos(e.psi), std::sin(e.psi)};
+}
+
+double XyzPolynomial::operator()(double x, double y, double z) const {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < coefficients.size(); ++k) {
+    sum += coefficients[k] * std::pow(x, exponents[k][0]) * std::pow(y, exponents[k][1]) *
+           std::pow(z, exponents[k][2]);
+  }
+  return sum;
+}
+
+Type2Locus Type2Locus::family(const geometry::Mechanism& m, ActuationCase c) {
+  PMLOCI_CHECK_ARG(m.family.has_value(),
+                   "mechanism \"" << m.name << "\" is not of the equilateral family; derive its "
+                                  "loci with `pmloci derive` and use from_table()");
+  Type2Locus l;
+  l.case_ = c;
+  l.family_ = true;
+  l.b_ = m.family->b;
+  l.r_ = m.family->r;
+  return l;
+}
+
+Type2Locus Type2Locus::from_table(const LocusTable& table) {
+  Type2Locus l;
+  l.case_ = table.actuation;
+  l.table_ = table;
+  return l;
+}
+
+double Type2Locus::det_basis(const geometry::Pose& pose) const {
+  const EulerCosSin t = euler_cos_sin(pose.Q);
+  const double x = pose.p.x(), y = pose.p.y(), z = pose.p.z();
+  if (family_) {
+    return case_ == ActuationCase::case1
+               ? gen::type2_case1_det(b_, r_, t.cphi, t.sphi, t.ctheta, t.stheta, t.cpsi, t.spsi,
+                                      x, y)
+               : gen::type2_case2_det(b_, r_, t.cphi, t.sphi, t.ctheta, t.stheta, t.cpsi, t.spsi,
+                                      x, y, z);
+  }
+  return at_orientation(pose.Q)(x, y, z);
+}
+
+XyzPolynomial Type2Locus::at_orientation(const Eigen::Matrix3d& Q) const {
+  const EulerCosSin t = euler_cos_sin(Q);
+  XyzPolynomial out;
+  if (family_) {
+    if (case_ == ActuationCase::case1) {
+      double c[gen::type2_case1_det_size];
+      gen::type2_case1_det_coefficients(b_, r_, t.cphi, t.sphi, t.ctheta, t.stheta, t.cpsi,
+                                        t.spsi, c);
+      for (int k = 0; k < gen::type2_case1_det_size; ++k) {
+        out.exponents.push_back({gen::type2_case1_det_monomials[k][0],
+                                 gen::type2_case1_det_monomials[k][1], 0});
+        out.coefficients.push_back(c[k]);
+      }
+    } else {
+      double c[gen::type2_case2_det_size];
+      gen::type2_case2_det_coefficients(b_, r_, t.cphi, t.sphi, t.ctheta, t.stheta, t.cpsi,
+                                        t.spsi, c);
+      for (int k = 0; k < gen::type2_case2_det_size; ++k) {
+        out.exponents.push_back({gen::type2_case2_det_monomials[k][0],
+                                 gen::type2_case2_det_monomials[k][1],
+                                 gen::type2_case2_det_monomials[k][2]});
+        out.coefficients.push_back(c[k]);
+      }
+    }
+    return out;
+  }
+  const double trig[6] = {t.cphi, t.sphi, t.ctheta, t.stheta, t.cpsi, t.spsi};
+  for (const LocusTable::Term& term : table_.terms) {
+    double v = term.value;
+    for (int k = 0; k < 6; ++k) v *= std::pow(trig[k], term.exponents[static_cast<std::size_t>(3 + k)]);
+    const std::array<int, 3> e{term.exponents[0], term.exponents[1], term.exponents[2]};
+    std::size_t i = 0;
+    while (i < out.exponents.size() && out.exponents[i] != e) ++i;
+    if (i == out.exponents.size()) {
+      out.exponents.push_back(e);
+      out.coefficients.push_back(0.0);
+    }
+    out.coefficients[i] += v;
+  }
+  return out;
+}
+
+Type2Locus type2_locus_case1(const geometry::Mechanism& m) {
+  return Type2Locus::family(m, ActuationCase::case1);
+}
+Type2Locus type2_locus_case2(const geometry::Mechanism& m) {
+  return Type2Locus::family(m, ActuationCase::case2);
+}
+
+Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q) {
+  PMLOCI_CHECK_ARG(m.family.has_value(), "mechanism \"" << m.name
+                                                         << "\" is not of the equilateral family");
+  const EulerCosSin t = euler_cos_sin(Q);
+  double c[gen::type2_case1_conic_size];
+  gen::type2_case1_conic_coefficients(m.family->b, m.family->r, t.cphi, t.sphi, t.ctheta, t.stheta,
+                                      t.cpsi, t.spsi, c);
+  Conic5a k;
+  // Map the generated monomials to E1 x^2 + E2 y^2 + E3 xy + E4 x + E5 y + E6.
+  for (double& e : k.E) e = 0.0;
+  for (int i = 0; i < gen::type2_case1_conic_size; ++i) {
+    const int ex = gen::type2_case1_conic_monomials[i][0], ey = gen::type2_case1_conic_monomials[i][1];
+    const int slot = ex == 2 ? 0 : ey == 2 ? 1 : (ex == 1 && ey == 1) ? 2 : ex == 1 ? 3 : ey == 1 ? 4 : 5;
+    k.E[slot] = c[i];
+  }
+  const double E1 = k.E[0], E2 = k.E[1], E3 = k.E[2], E4 = k.E[3], E5 = k.E[4], E6 = k.E[5];
+  k.delta = E1 * E2 - E3 * E3 / 4.0;
+  k.delta_normalised = E1 != 0.0 ? k.delta / (E1 * E1) : std::nan("");
+  Eigen::Matrix3d M;
+  M << E1, E3 / 2, E4 / 2, E3 / 2, E2, E5 / 2, E4 / 2, E5 / 2, E6;
+  k.discriminant3 = M.determinant();
+  const double scale = M.cwiseAbs().maxCoeff();
+  const double eps = 1e-12 * scale * scale * scale;
+  if (scale == 0.0) {
+    k.type = "whole plane";
+    return k;
+  }
+  const Eigen::Matrix2d A = M.topLeftCorner<2, 2>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(A);
+  k.axes = eig.eigenvectors();
+  const bool degenerate = std::abs(k.discriminant3) <= eps;
+  const double delta_eps = 1e-12 * scale * scale;
+  if (std::abs(k.delta) > delta_eps) {
+    k.centre = A.ldlt().solve(-M.topRightCorner<2, 1>());
+    // Constant term after moving the origin to the centre.
+    const double f = E4 / 2 * k.centre.x() + E5 / 2 * k.centre.y() + E6;
+    for (int i = 0; i < 2; ++i) {
+      const double s = -f / eig.eigenvalues()[i];
+      k.semi_axes[i] = std::sqrt(std::abs(s));
+    }
+    if (k.delta > 0) {
+      const bool real = -f / eig.eigenvalues()[0] > 0;
+      k.type = degenerate ? "point" : !real ? "empty" : (std::abs(E1 - E2) <= 1e-12 * scale && std::abs(E3) <= 1e-12 * scale) ? "circle" : "ellipse";
+    } else {
+      k.type = degenerate ? "line pair" : "hyperbola";
+    }
+  } else {
+    k.type = degenerate ? "parallel lines" : "parabola";
+  }
+  return k;
+}
+
+}  // namespace pmloci::loci

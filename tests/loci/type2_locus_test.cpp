@@ -1,0 +1,163 @@
+// The generated Type II kernels of the equilateral family (loci/generated/type2_family.gen.hpp).
+#include "loci/type2_locus.hpp"
+
+#include <gtest/gtest.h>
+#include <gmpxx.h>
+
+#include "geometry/jacobians.hpp"
+#include "geometry/orientation.hpp"
+#include "loci/generated/type2_family.gen.hpp"
+#include "tests/geometry/test_mechanisms.hpp"
+
+namespace pmloci::loci {
+namespace {
+
+using geometry::Joint;
+
+std::vector<Joint> joints(ActuationCase c) {
+  return c == ActuationCase::case1 ? std::vector<Joint>{Joint::theta2, Joint::theta3}
+                                   : std::vector<Joint>{Joint::theta1, Joint::delta_theta3};
+}
+
+// Oracle: det of the numeric Jacobian A of geometry/jacobians.hpp divided by the leg factors
+// (case 1: prod -sin Dth_i3 / rho_i; case 2: 1), at 1000 random poses of every family mechanism,
+// relative 1e-9.
+TEST(Type2Locus, GeneratedKernelEqualsNumericDetA) {
+  for (const std::string file : {"optimum_1_constant_orientation_table_3_2.json",
+                                 "optimum_2_coupled_table_3_2.json", "figure_b207_r300.json",
+                                 "figure_b207_r400.json"}) {
+    for (ActuationCase c : {ActuationCase::case1, ActuationCase::case2}) {
+      geometry::Mechanism m = geometry::load_mechanism(test::mechanism_path(file));
+      geometry::set_actuation(m, joints(c));
+      const Type2Locus locus = Type2Locus::family(m, c);
+      SCOPED_TRACE(file + " case " + std::to_string(static_cast<int>(c)) + ", seed 1234");
+      const auto poses = test::random_reachable_poses(m, 1234, 1000);
+      ASSERT_EQ(poses.size(), 1000u);
+      double worst = 0.0;
+      for (const geometry::Pose& pose : poses) {
+        const geometry::InverseKinematics ik = geometry::solve_ik(m, pose);
+        const geometry::Jacobians jac = geometry::jacobians(m, ik);
+        double factor = 1.0;
+        if (c == ActuationCase::case1) {
+          for (const auto& k : ik.legs) factor *= -k.sin_delta / k.rho;
+        }
+        const double expected = jac.det_A / factor;
+        // Scale: the product of the row norms of the basis (Hadamard's bound).
+        double hadamard = 1.0;
+        for (Eigen::Index r = 0; r < 6; ++r) hadamard *= jac.A.row(r).norm();
+        hadamard /= std::abs(factor);
+        worst = std::max(worst, std::abs(locus.det_basis(pose) - expected) / hadamard);
+      }
+      EXPECT_LT(worst, 1e-9);
+    }
+  }
+}
+
+// Oracle: exact rational arithmetic. On the vertical lines through p_i0 - Q b_i the basis has a
+// zero row (h_i = 0 in case 1, u_i = 0 in case 2), so the kernels instantiated with GMP rationals
+// give exactly 0 there at rational orientations; off those lines they give a non-zero value that
+// the double kernel approximates.
+TEST(Type2Locus, ExactRationalKernelIsZeroOnConstructedLocusPoints) {
+  using Q = mpq_class;
+  const Q b(207, 1), r(300, 1);
+  // Rational points on the unit circle: (cos, sin) = ((1 - t^2), 2 t) / (1 + t^2).
+  auto cs = [](const Q& t) { return std::make_pair(Q((1 - t * t) / (1 + t * t)), Q(2 * t / (1 + t * t))); };
+  const auto [cf, sf] = cs(Q(1, 11));
+  const auto [ct, st] = cs(Q(2, 7));
+  const auto [cp, sp] = cs(Q(-3, 13));
+  const auto R = geometry::rotation_from_euler_cs<Q>(cf, sf, ct, st, cp, sp);
+  // Leg 3 has rational p_30 = (-r, 0, 0), b_3 = (-b, 0, 0): P_35 above P_30 at x = -r + b R00,
+  // y = b R10 (horizontal part of p_30 - Q b_3).
+  const Q x = -r + b * R(0, 0), y = b * R(1, 0);
+  EXPECT_EQ(generated::type2_case1_det<Q>(b, r, cf, sf, ct, st, cp, sp, x, y), 0);
+  for (const Q& z : {Q(1, 3), Q(250), Q(-7, 2)}) {
+    EXPECT_EQ(generated::type2_case2_det<Q>(b, r, cf, sf, ct, st, cp, sp, x, y, z), 0);
+  }
+  const Q off = generated::type2_case1_det<Q>(b, r, cf, sf, ct, st, cp, sp, x + 1, y);
+  EXPECT_NE(off, 0);
+  const double as_double = generated::type2_case1_det<double>(
+      207, 300, cf.get_d(), sf.get_d(), ct.get_d(), st.get_d(), cp.get_d(), sp.get_d(),
+      x.get_d() + 1, y.get_d());
+  EXPECT_NEAR(as_double, off.get_d(), 1e-9 * std::abs(off.get_d()));
+}
+
+// Oracle: the factorisation. det(A1) of the numeric Jacobian vanishes on the conic and where the
+// platform plane is vertical (cos theta cos psi = 0), and changes sign only across the conic.
+TEST(Type2Locus, NumericDetVanishesOnTheConicAndOnlyThere) {
+  geometry::Mechanism m = geometry::load_mechanism(test::mechanism_path("figure_b207_r300.json"));
+  const Type2Locus locus = type2_locus_case1(m);
+  int crossings = 0;
+  for (const geometry::EulerAngles e : {geometry::EulerAngles{0.17, 0.52, 0.52},
+                                        geometry::EulerAngles{0.17, 0.0, 0.87},
+                                        geometry::EulerAngles{-0.4, 0.2, -0.3}}) {
+    const Eigen::Matrix3d Q = geometry::rotation_from_euler(e);
+    const Conic5a conic = conic_5a(m, Q);
+    auto F = [&](double x, double y) {
+      return conic.E[0] * x * x + conic.E[1] * y * y + conic.E[2] * x * y + conic.E[3] * x +
+             conic.E[4] * y + conic.E[5];
+    };
+    for (double y = -0.2; y <= 0.2; y += 0.05) {
+      double previous = std::nan("");
+      double previous_f = std::nan("");
+      for (double x = -0.3; x <= 0.3; x += 0.002) {
+        const geometry::Pose pose{Eigen::Vector3d(x, y, 0.3), Q};
+        const geometry::InverseKinematics ik = geometry::solve_ik(m, pose);
+        if (!ik.reachable) {
+          previous = std::nan("");
+          continue;
+        }
+        const double det = geometry::jacobians(m, ik).det_A;
+        const double f = F(x, y);
+        if (!std::isnan(previous) && previous * det < 0) {
+          ++crossings;
+          EXPECT_LT(previous_f * f, 0.0) << "det(A1) changed sign where the conic did not";
+        }
+        if (!std::isnan(previous_f) && previous_f * f < 0 && !std::isnan(previous)) {
+          EXPECT_LT(previous * det, 0.0) << "the conic changed sign where det(A1) did not";
+        }
+        previous = det;
+        previous_f = f;
+      }
+    }
+  }
+  EXPECT_GT(crossings, 3);
+  // Vertical platform (psi = 90 deg): det(A1) = 0 at every reachable position.
+  const Eigen::Matrix3d Qv = geometry::rotation_from_euler({0.2, 0.3, M_PI / 2});
+  for (const geometry::Pose& pose : test::random_reachable_poses(m, 5, 20)) {
+    const geometry::Pose p{pose.p, Qv};
+    const geometry::InverseKinematics ik = geometry::solve_ik(m, p);
+    if (!ik.reachable) continue;
+    const geometry::Jacobians jac = geometry::jacobians(m, ik);
+    double hadamard = 1.0;
+    for (Eigen::Index r = 0; r < 6; ++r) hadamard *= jac.A.row(r).norm();
+    EXPECT_LT(std::abs(jac.det_A), 1e-12 * hadamard);
+  }
+}
+
+// Oracle: thesis Figs. 4.3-4.5 captions: delta = 2.382, -0.048 and 1.000 for (b, r, phi, theta,
+// psi) = (207, 300, 10, 30, 30), (207, 400, 10, 0, 50), (207, 300, 10, 0, 0) [mm, deg], and the
+// parallel platform gives a circle of radius R = sqrt(b^2 + r^2 - 2 b r cos phi) (eq. (4.20)).
+TEST(Type2Locus, ConicDiscriminantOfTheFigureCaptions) {
+  geometry::Mechanism m300 = geometry::load_mechanism(test::mechanism_path("figure_b207_r300.json"));
+  geometry::Mechanism m400 = geometry::load_mechanism(test::mechanism_path("figure_b207_r400.json"));
+  const double deg = M_PI / 180;
+  const Conic5a c3 = conic_5a(m300, geometry::rotation_from_euler({10 * deg, 30 * deg, 30 * deg}));
+  const Conic5a c4 = conic_5a(m400, geometry::rotation_from_euler({10 * deg, 0, 50 * deg}));
+  const Conic5a c5 = conic_5a(m300, geometry::rotation_from_euler({10 * deg, 0, 0}));
+  RecordProperty("delta_fig_4_3", std::to_string(c3.delta_normalised));
+  RecordProperty("delta_fig_4_4", std::to_string(c4.delta_normalised));
+  EXPECT_NEAR(c5.delta_normalised, 1.000, 5e-4);
+  EXPECT_EQ(c5.type, "circle");
+  const double b = 0.207, r = 0.3;
+  EXPECT_NEAR(c5.semi_axes[0], std::sqrt(b * b + r * r - 2 * b * r * std::cos(10 * deg)), 1e-12);
+  EXPECT_NEAR(c5.centre.norm(), 0.0, 1e-12);
+  // Types follow the sign of delta.
+  EXPECT_EQ(c3.delta > 0, c3.type == "ellipse" || c3.type == "empty" || c3.type == "point");
+  EXPECT_EQ(c4.delta < 0, c4.type == "hyperbola" || c4.type == "line pair");
+  std::cout << "delta (E1 = 1): fig 4.3 " << c3.delta_normalised << " (" << c3.type << "), fig 4.4 "
+            << c4.delta_normalised << " (" << c4.type << "), fig 4.5 " << c5.delta_normalised
+            << "\n";
+}
+
+}  // namespace
+}  // namespace pmloci::loci

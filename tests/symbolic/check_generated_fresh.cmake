@@ -1,0 +1,16 @@
+# Regenerates the kernels into OUT and compares them byte for byte with REFERENCE.
+execute_process(COMMAND ${GENERATOR} --out ${OUT} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "generator failed: ${rc}")
+endif()
+file(GLOB generated RELATIVE ${OUT} ${OUT}/*.gen.hpp)
+if(NOT generated)
+  message(FATAL_ERROR "the generator wrote no *.gen.hpp into ${OUT}")
+endif()
+foreach(f ${generated})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/${f} ${REFERENCE}/${f}
+                  RESULT_VARIABLE diff)
+  if(NOT diff EQUAL 0)
+    message(FATAL_ERROR "${REFERENCE}/${f} is stale: run cmake --build build --target pmloci_regen")
+  endif()
+endforeach()
