@@ -5,10 +5,11 @@ add_executable(pmloci
   ik_command.cpp
   jacobian_command.cpp
   fk_command.cpp
-  analyze_command.cpp)
+  analyze_command.cpp
+  derive_command.cpp)
 target_include_directories(pmloci PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pmloci PRIVATE
-  pmloci::geometry CLI11::CLI11 nlohmann_json::nlohmann_json pmloci_warnings)
+  pmloci::geometry pmloci::symbolic CLI11::CLI11 nlohmann_json::nlohmann_json pmloci_warnings)
 target_compile_definitions(pmloci PRIVATE
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}"
   PMLOCI_VERSION="${PROJECT_VERSION}")

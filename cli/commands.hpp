@@ -22,4 +22,8 @@ void add_fk_command(CLI::App& app);
 /// the workspace, written to DIR/analysis.json with a table on stdout.
 void add_analyze_command(CLI::App& app);
 
+/// `pmloci derive MECH.json --out DIR`: re-derives the Type II loci of both actuation cases for
+/// the mechanism's geometry (tables, C++ kernels, LaTeX, CAS text).
+void add_derive_command(CLI::App& app);
+
 }  // namespace pmloci::cli

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -30,10 +31,15 @@ int main(int argc, char** argv) {
     cli::add_jacobian_command(app);
     cli::add_fk_command(app);
     cli::add_analyze_command(app);
-    const char* const known[] = {"ik", "jacobian", "fk", "analyze"};
-    const std::string expected_subcommand = "expected one of ik, jacobian, fk, analyze";
+    cli::add_derive_command(app);
+    std::vector<std::string> known;
+    std::string expected_subcommand = "expected one of";
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known.push_back(sub->get_name());
+      expected_subcommand += (known.size() > 1 ? ", " : " ") + known.back();
+    }
     if (argc > 1 && argv[1][0] != '-' &&
-        std::find(std::begin(known), std::end(known), std::string(argv[1])) == std::end(known)) {
+        std::find(known.begin(), known.end(), std::string(argv[1])) == known.end()) {
       std::cerr << "pmloci: unknown subcommand \"" << argv[1] << "\"; " << expected_subcommand
                 << "\nRun with --help for the expected usage.\n";
       return cli::kExitUsage;

@@ -4,4 +4,4 @@ add_library(pmloci_loci STATIC type2_locus.cpp)
 add_library(pmloci::loci ALIAS pmloci_loci)
 target_include_directories(pmloci_loci PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)
-target_link_libraries(pmloci_loci PUBLIC pmloci::geometry PRIVATE pmloci_warnings)
+target_link_libraries(pmloci_loci PUBLIC pmloci::geometry PRIVATE nlohmann_json::nlohmann_json pmloci_warnings)

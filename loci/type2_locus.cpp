@@ -1,6 +1,9 @@
 #include "loci/type2_locus.hpp"
 
 #include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -159,6 +162,58 @@ Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q) {
     k.type = degenerate ? "parallel lines" : "parabola";
   }
   return k;
+}
+
+LocusTable load_locus_table(const std::string& path, ActuationCase c) {
+  std::ifstream in(path);
+  PMLOCI_CHECK_ARG(in.good(), path << ": cannot open; expected a pmloci derive output (.loci.json)");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    PMLOCI_CHECK_ARG(false, path << ": not JSON (" << e.what() << ")");
+  }
+  const std::string key = c == ActuationCase::case1 ? "case1" : "case2";
+  PMLOCI_CHECK_ARG(j.is_object() && j.contains(key) && j[key].contains("terms") &&
+                       j[key]["terms"].is_array(),
+                   path << ": /" << key << "/terms: expected an array of terms");
+  LocusTable t;
+  t.actuation = c;
+  std::size_t k = 0;
+  for (const auto& term : j[key]["terms"]) {
+    LocusTable::Term x{};
+    try {
+      x.exponents = term.at("exponents").get<std::array<int, 9>>();
+      x.rational = term.at("rational").get<std::string>();
+      x.value = term.at("value").get<double>();
+    } catch (const nlohmann::json::exception&) {
+      PMLOCI_CHECK_ARG(false, path << ": /" << key << "/terms/" << k
+                                   << ": expected {\"exponents\": [9 integers], \"rational\": "
+                                      "\"p/q\", \"value\": number}");
+    }
+    for (int e : x.exponents) {
+      PMLOCI_CHECK_ARG(e >= 0 && e < 32, path << ": /" << key << "/terms/" << k
+                                              << "/exponents: expected integers in [0, 31]");
+    }
+    t.terms.push_back(x);
+    ++k;
+  }
+  return t;
+}
+
+double condition_5a_joint_space(const geometry::Mechanism& m,
+                                const geometry::InverseKinematics& ik) {
+  PMLOCI_CHECK_ARG(ik.reachable && ik.legs.size() == m.legs.size(),
+                   "needs a reachable IK of this mechanism");
+  Eigen::Matrix3d M;
+  int col = 0;
+  for (std::size_t i = 0; i < m.legs.size() && col < 3; ++i) {
+    if (m.legs[i].actuated.empty()) continue;
+    const double c = std::cos(ik.legs[i].theta1), s = std::sin(ik.legs[i].theta1);
+    M.col(col++) << c, s, -c * m.legs[i].base.x() - s * m.legs[i].base.y();  // (A.15)
+  }
+  PMLOCI_CHECK_ARG(col == 3, "needs 3 actuated legs, the mechanism has " << col);
+  return M.determinant();  // (A.16)
 }
 
 }  // namespace pmloci::loci

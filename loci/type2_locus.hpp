@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "geometry/inverse_kinematics.hpp"
 #include "geometry/mechanism.hpp"
 #include "geometry/pose.hpp"
 
@@ -47,6 +48,11 @@ struct LocusTable {
   ActuationCase actuation = ActuationCase::case1;
   std::vector<Term> terms;
 };
+
+/// Reads the table of case `c` from a `pmloci derive` output (DIR/<name>.loci.json: keys "case1",
+/// "case2", each {"case", "variables", "terms": [{"exponents": [9 ints], "rational": "p/q",
+/// "value": d}]}). @throws std::invalid_argument naming the file and the offending field.
+LocusTable load_locus_table(const std::string& path, ActuationCase c);
 
 class Type2Locus {
  public:
@@ -90,5 +96,14 @@ struct Conic5a {
 };
 /// @throws std::invalid_argument if the mechanism is not of the family.
 Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q);
+
+/// Condition 5a in joint space (eqs. (A.14)-(A.16)): the lines d_i of the base plane through
+/// P_i0 with directions (-sin theta_i1, cos theta_i1) are concurrent iff
+/// det [[c_i1], [s_i1], [-c_i1 p_i0x - s_i1 p_i0y]]_{i=1..3} = 0, the determinant returned here
+/// (from the passive angles theta_i1 of the first three actuated legs). For the equilateral
+/// family it is (r / 2) times the printed (A.17). Works for any geometry.
+/// @throws std::invalid_argument if `ik` is unreachable or fewer than 3 legs are actuated.
+double condition_5a_joint_space(const geometry::Mechanism& m,
+                                const geometry::InverseKinematics& ik);
 
 }  // namespace pmloci::loci

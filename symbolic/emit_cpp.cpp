@@ -142,12 +142,18 @@ std::string emit_cpp_kernel(const KernelSpec& spec) {
   os << "template <class Scalar>\nvoid " << spec.name << "_coefficients(" << params_decl
      << ", Scalar* c) {\n"
      << body.str() << coeff_body.str() << "}\n\n";
-  os << "/// Value of the polynomial (Horner in ";
-  for (std::size_t i = 0; i < spec.mains.size(); ++i) os << (i ? ", " : "") << var_name(spec.mains[i]);
-  os << ").\n";
+  std::string mains_list;
+  for (std::size_t i = 0; i < spec.mains.size(); ++i) mains_list += std::string(i ? ", " : "") + var_name(spec.mains[i]);
+  os << "/// The polynomial from its coefficients (nested Horner in " << mains_list
+     << "): the fast path at a fixed orientation.\n";
+  os << "template <class Scalar>\nScalar " << spec.name << "_horner(const Scalar* c" << mains_decl
+     << ") {\n  return " << (evaluation.empty() ? "Scalar(0)" : evaluation) << ";\n}\n\n";
+  os << "/// Value of the polynomial at the given parameters and point.\n";
+  std::string mains_call;
+  for (Var v : spec.mains) mains_call += std::string(", ") + var_name(v);
   os << "template <class Scalar>\nScalar " << spec.name << "(" << params_decl << mains_decl
      << ") {\n  Scalar c[" << k << "];\n  " << spec.name << "_coefficients(" << params_call
-     << ", c);\n  return " << (evaluation.empty() ? "Scalar(0)" : evaluation) << ";\n}\n";
+     << ", c);\n  return " << spec.name << "_horner(c" << mains_call << ");\n}\n";
   return os.str();
 }
 

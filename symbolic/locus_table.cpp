@@ -38,23 +38,4 @@ nlohmann::json locus_table_json(const loci::LocusTable& t) {
   return j;
 }
 
-loci::LocusTable locus_table_from_json(const nlohmann::json& j) {
-  PMLOCI_CHECK_ARG(j.is_object() && j.contains("case") && j.contains("terms"),
-                   "a locus table must be an object with \"case\" and \"terms\"");
-  loci::LocusTable t;
-  const int c = j.at("case").get<int>();
-  PMLOCI_CHECK_ARG(c == 1 || c == 2, "/case must be 1 or 2, got " << c);
-  t.actuation = c == 1 ? loci::ActuationCase::case1 : loci::ActuationCase::case2;
-  for (const auto& term : j.at("terms")) {
-    loci::LocusTable::Term x;
-    x.exponents = term.at("exponents").get<std::array<int, 9>>();
-    x.rational = term.at("rational").get<std::string>();
-    mpq_class q(x.rational);
-    q.canonicalize();
-    x.value = q.get_d();
-    t.terms.push_back(x);
-  }
-  return t;
-}
-
 }  // namespace pmloci::symbolic

@@ -21,7 +21,6 @@ loci::LocusTable make_locus_table(const Polynomial& p, ActuationCase c);
 /// JSON of a table: {"case": 1, "variables": [...], "terms": [{"exponents": [...],
 /// "rational": "p/q", "value": d}, ...]} (terms sorted by monomial).
 nlohmann::json locus_table_json(const loci::LocusTable& t);
-/// Inverse of locus_table_json(). @throws std::invalid_argument naming the offending field.
-loci::LocusTable locus_table_from_json(const nlohmann::json& j);
+/// (Read back with loci::load_locus_table().)
 
 }  // namespace pmloci::symbolic

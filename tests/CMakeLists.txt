@@ -23,3 +23,8 @@ endif()
 if(PMLOCI_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+add_executable(pmloci_readme_test readme_test.cpp)
+target_link_libraries(pmloci_readme_test PRIVATE pmloci::loci GTest::gtest_main)
+target_compile_definitions(pmloci_readme_test PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
+gtest_discover_tests(pmloci_readme_test TEST_PREFIX "readme." PROPERTIES LABELS "readme")

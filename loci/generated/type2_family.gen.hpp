@@ -177,12 +177,18 @@ void type2_case1_det_coefficients(const Scalar& b, const Scalar& r, const Scalar
   c[5] = (Scalar(27) / Scalar(4)) * t8;  // y^2
 }
 
-/// Value of the polynomial (Horner in x, y).
+/// The polynomial from its coefficients (nested Horner in x, y): the fast path at a fixed orientation.
+template <class Scalar>
+Scalar type2_case1_det_horner(const Scalar* c, const Scalar& x, const Scalar& y) {
+  return ((c[2]) * x + (c[4]) * y + c[1]) * x + ((c[5]) * y + c[3]) * y + c[0];
+}
+
+/// Value of the polynomial at the given parameters and point.
 template <class Scalar>
 Scalar type2_case1_det(const Scalar& b, const Scalar& r, const Scalar& cphi, const Scalar& sphi, const Scalar& ctheta, const Scalar& stheta, const Scalar& cpsi, const Scalar& spsi, const Scalar& x, const Scalar& y) {
   Scalar c[6];
   type2_case1_det_coefficients(b, r, cphi, sphi, ctheta, stheta, cpsi, spsi, c);
-  return ((c[2]) * x + (c[4]) * y + c[1]) * x + ((c[5]) * y + c[3]) * y + c[0];
+  return type2_case1_det_horner(c, x, y);
 }
 
 /// Exponents (x, y) of the coefficients of type2_case1_conic_coefficients().
@@ -312,12 +318,18 @@ void type2_case1_conic_coefficients(const Scalar& b, const Scalar& r, const Scal
   c[5] = -Scalar(2) * t2;  // y^2
 }
 
-/// Value of the polynomial (Horner in x, y).
+/// The polynomial from its coefficients (nested Horner in x, y): the fast path at a fixed orientation.
+template <class Scalar>
+Scalar type2_case1_conic_horner(const Scalar* c, const Scalar& x, const Scalar& y) {
+  return ((c[2]) * x + (c[4]) * y + c[1]) * x + ((c[5]) * y + c[3]) * y + c[0];
+}
+
+/// Value of the polynomial at the given parameters and point.
 template <class Scalar>
 Scalar type2_case1_conic(const Scalar& b, const Scalar& r, const Scalar& cphi, const Scalar& sphi, const Scalar& ctheta, const Scalar& stheta, const Scalar& cpsi, const Scalar& spsi, const Scalar& x, const Scalar& y) {
   Scalar c[6];
   type2_case1_conic_coefficients(b, r, cphi, sphi, ctheta, stheta, cpsi, spsi, c);
-  return ((c[2]) * x + (c[4]) * y + c[1]) * x + ((c[5]) * y + c[3]) * y + c[0];
+  return type2_case1_conic_horner(c, x, y);
 }
 
 /// Exponents (x, y, z) of the coefficients of type2_case2_det_coefficients().
@@ -2706,12 +2718,18 @@ void type2_case2_det_coefficients(const Scalar& b, const Scalar& r, const Scalar
   c[45] = -(Scalar(27) / Scalar(4)) * t15 + (Scalar(27) / Scalar(4)) * t426;  // y^2*z^3
 }
 
-/// Value of the polynomial (Horner in x, y, z).
+/// The polynomial from its coefficients (nested Horner in x, y, z): the fast path at a fixed orientation.
+template <class Scalar>
+Scalar type2_case2_det_horner(const Scalar* c, const Scalar& x, const Scalar& y, const Scalar& z) {
+  return (((((c[19]) * z + c[4]) * x + ((c[23]) * z + c[8]) * y + ((c[33]) * z + c[18]) * z + c[3]) * x + (((c[26]) * z + c[11]) * y + ((c[36]) * z + c[22]) * z + c[7]) * y + (((c[42]) * z + c[32]) * z + c[17]) * z + c[2]) * x + ((((c[28]) * z + c[13]) * y + ((c[38]) * z + c[25]) * z + c[10]) * y + (((c[44]) * z + c[35]) * z + c[21]) * z + c[6]) * y + (((c[41]) * z + c[31]) * z + c[16]) * z + c[1]) * x + (((((c[29]) * z + c[14]) * y + ((c[39]) * z + c[27]) * z + c[12]) * y + (((c[45]) * z + c[37]) * z + c[24]) * z + c[9]) * y + (((c[43]) * z + c[34]) * z + c[20]) * z + c[5]) * y + (((c[40]) * z + c[30]) * z + c[15]) * z + c[0];
+}
+
+/// Value of the polynomial at the given parameters and point.
 template <class Scalar>
 Scalar type2_case2_det(const Scalar& b, const Scalar& r, const Scalar& cphi, const Scalar& sphi, const Scalar& ctheta, const Scalar& stheta, const Scalar& cpsi, const Scalar& spsi, const Scalar& x, const Scalar& y, const Scalar& z) {
   Scalar c[46];
   type2_case2_det_coefficients(b, r, cphi, sphi, ctheta, stheta, cpsi, spsi, c);
-  return (((((c[19]) * z + c[4]) * x + ((c[23]) * z + c[8]) * y + ((c[33]) * z + c[18]) * z + c[3]) * x + (((c[26]) * z + c[11]) * y + ((c[36]) * z + c[22]) * z + c[7]) * y + (((c[42]) * z + c[32]) * z + c[17]) * z + c[2]) * x + ((((c[28]) * z + c[13]) * y + ((c[38]) * z + c[25]) * z + c[10]) * y + (((c[44]) * z + c[35]) * z + c[21]) * z + c[6]) * y + (((c[41]) * z + c[31]) * z + c[16]) * z + c[1]) * x + (((((c[29]) * z + c[14]) * y + ((c[39]) * z + c[27]) * z + c[12]) * y + (((c[45]) * z + c[37]) * z + c[24]) * z + c[9]) * y + (((c[43]) * z + c[34]) * z + c[20]) * z + c[5]) * y + (((c[40]) * z + c[30]) * z + c[15]) * z + c[0];
+  return type2_case2_det_horner(c, x, y, z);
 }
 
 }  // namespace pmloci::loci::generated

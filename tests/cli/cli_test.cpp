@@ -792,3 +792,40 @@ TEST(CliOutput, FailedRunLeavesNoOutputFile) {
 }
 
 }  // namespace
+
+namespace pmloci::cli_test_derive {
+// `pmloci derive`: files written, the structure of the thesis's S_Q (46 monomials, degrees
+// 4, 4, 3, total 5; case 1 a conic), and a second run that finds DIR up to date.
+TEST(CliDerive, WritesTablesAndIsIdempotent) {
+  TempDir dir;
+  const RunResult r = run_cli({"derive", kPrototype, "--out", dir.path().string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  for (const std::string f : {"prototype_table_3_1.loci.json", "prototype_table_3_1_type2.gen.hpp",
+                              "prototype_table_3_1_type2.tex", "prototype_table_3_1_type2.txt"}) {
+    EXPECT_TRUE(fs::exists(dir.path() / f)) << f;
+  }
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "prototype_table_3_1.loci.json"));
+  EXPECT_EQ(j["case2"]["monomials_xyz"], 46);
+  EXPECT_EQ(j["case2"]["degree"]["x"], 4);
+  EXPECT_EQ(j["case2"]["degree"]["y"], 4);
+  EXPECT_EQ(j["case2"]["degree"]["z"], 3);
+  EXPECT_EQ(j["case2"]["degree"]["total"], 5);
+  EXPECT_EQ(j["case1"]["degree"]["total"], 2);
+  EXPECT_EQ(j["case1"]["degree"]["z"], 0);
+  EXPECT_TRUE(j["case1"]["primitive_irreducible"].get<bool>());
+  EXPECT_TRUE(contains(read_text(dir.path() / "prototype_table_3_1_type2.gen.hpp"), "DO NOT EDIT"));
+  const RunResult again = run_cli({"derive", kPrototype, "--out", dir.path().string()});
+  ASSERT_EQ(again.exit_code, 0) << describe(again);
+  EXPECT_TRUE(contains(again.out, "up to date")) << describe(again);
+}
+
+TEST(CliDerive, BadInputExitsTwo) {
+  TempDir dir;
+  const RunResult missing = run_cli({"derive", "/nonexistent/m.json", "--out", dir.path().string()});
+  EXPECT_EQ(missing.exit_code, 2) << describe(missing);
+  EXPECT_TRUE(contains(missing.err, "no such file")) << describe(missing);
+  const RunResult no_out = run_cli({"derive", kPrototype});
+  EXPECT_EQ(no_out.exit_code, 2) << describe(no_out);
+  EXPECT_TRUE(contains(no_out.err, "--out")) << describe(no_out);
+}
+}  // namespace pmloci::cli_test_derive

@@ -73,6 +73,19 @@ TEST(Type2Locus, ExactRationalKernelIsZeroOnConstructedLocusPoints) {
   for (const Q& z : {Q(1, 3), Q(250), Q(-7, 2)}) {
     EXPECT_EQ(generated::type2_case2_det<Q>(b, r, cf, sf, ct, st, cp, sp, x, y, z), 0);
   }
+  // A second rational point of the conic on the line through (x, y) with slope 3/4: F(P + t d)
+  // = t (a t + g) since F(P) = 0, so t = -g / a.
+  Q c[generated::type2_case1_conic_size];
+  generated::type2_case1_conic_coefficients<Q>(b, r, cf, sf, ct, st, cp, sp, c);
+  // c: 1, x, x^2, y, xy, y^2 (type2_case1_conic_monomials).
+  const Q dx(1), dy(3, 4);
+  const Q a = c[2] * dx * dx + c[4] * dx * dy + c[5] * dy * dy;
+  const Q g = (2 * c[2] * x + c[4] * y + c[1]) * dx + (2 * c[5] * y + c[4] * x + c[3]) * dy;
+  ASSERT_NE(a, 0);
+  const Q t = -g / a;
+  ASSERT_NE(t, 0);
+  EXPECT_EQ(generated::type2_case1_conic_horner<Q>(c, x + t * dx, y + t * dy), 0);
+  EXPECT_EQ(generated::type2_case1_det<Q>(b, r, cf, sf, ct, st, cp, sp, x + t * dx, y + t * dy), 0);
   const Q off = generated::type2_case1_det<Q>(b, r, cf, sf, ct, st, cp, sp, x + 1, y);
   EXPECT_NE(off, 0);
   const double as_double = generated::type2_case1_det<double>(
@@ -157,6 +170,35 @@ TEST(Type2Locus, ConicDiscriminantOfTheFigureCaptions) {
   std::cout << "delta (E1 = 1): fig 4.3 " << c3.delta_normalised << " (" << c3.type << "), fig 4.4 "
             << c4.delta_normalised << " (" << c4.type << "), fig 4.5 " << c5.delta_normalised
             << "\n";
+}
+
+// Oracle: the printed (A.17) (times r / 2), and the conic F_Q: the joint-space determinant
+// (A.16) has the sign pattern of the Cartesian conic (they differ by the positive factor
+// 1 / (rho_1 rho_2 rho_3) and a constant).
+TEST(Type2Locus, JointSpaceCondition5aMatchesA17AndTheConic) {
+  const geometry::Mechanism m = geometry::load_mechanism(test::mechanism_path("figure_b207_r300.json"));
+  const double r = m.family->r, s3 = std::sqrt(3.0);
+  double ratio_sign = 0.0;
+  for (const geometry::Pose& pose : test::random_reachable_poses(m, 77, 300)) {
+    const geometry::InverseKinematics ik = geometry::solve_ik(m, pose);
+    const double c1 = std::cos(ik.legs[0].theta1), s1 = std::sin(ik.legs[0].theta1);
+    const double c2 = std::cos(ik.legs[1].theta1), s2 = std::sin(ik.legs[1].theta1);
+    const double c3 = std::cos(ik.legs[2].theta1), sn3 = std::sin(ik.legs[2].theta1);
+    const double a17 = 3 * c1 * s2 * c3 + c1 * sn3 * s2 * s3 - 3 * s1 * c2 * c3 -
+                       2 * s1 * c3 * s2 * s3 + s1 * s3 * sn3 * c2;
+    const double joint = condition_5a_joint_space(m, ik);
+    EXPECT_NEAR(joint, r / 2 * a17, 1e-12);
+    const Conic5a conic = conic_5a(m, pose.Q);
+    const double x = pose.p.x(), y = pose.p.y();
+    const double f = conic.E[0] * x * x + conic.E[1] * y * y + conic.E[2] * x * y +
+                     conic.E[3] * x + conic.E[4] * y + conic.E[5];
+    if (std::abs(joint) < 1e-9 || std::abs(f) < 1e-12) continue;
+    // (A.16) = (A.10) / (rho_1 rho_2 rho_3) and (A.10) is a constant multiple of F_Q: the
+    // ratio keeps one sign over all samples.
+    const double sign = joint / f;
+    if (ratio_sign == 0.0) ratio_sign = sign > 0 ? 1.0 : -1.0;
+    EXPECT_GT(sign * ratio_sign, 0.0);
+  }
 }
 
 }  // namespace

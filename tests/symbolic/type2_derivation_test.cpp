@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+
 #include <Eigen/LU>
 
 #include "geometry/actuated_line_basis.hpp"
@@ -124,7 +127,17 @@ TEST(Type2Derivation, NumericMechanismsMatchDoubleDeterminant) {
         geometry::load_mechanism(test::mechanism_path("prototype_table_3_1.json"))}) {
     for (auto c : {ActuationCase::case1, ActuationCase::case2}) {
       const Polynomial d = type2_determinant(mechanism_legs(m), c);
-      const loci::Type2Locus locus = loci::Type2Locus::from_table(make_locus_table(d, c));
+      // Through the file format of `pmloci derive`: write the table, read it with loci.
+      const std::string path = ::testing::TempDir() + "/pmloci_table_test.loci.json";
+      {
+        nlohmann::json j;
+        j[c == ActuationCase::case1 ? "case1" : "case2"] = locus_table_json(make_locus_table(d, c));
+        std::ofstream(path) << j.dump();
+      }
+      const loci::Type2Locus locus = loci::Type2Locus::from_table(
+          loci::load_locus_table(path, c == ActuationCase::case1 ? loci::ActuationCase::case1
+                                                                 : loci::ActuationCase::case2));
+      std::remove(path.c_str());
       geometry::Mechanism mc = m;
       geometry::set_actuation(mc, c == ActuationCase::case1
                                       ? std::vector<geometry::Joint>{geometry::Joint::theta2,

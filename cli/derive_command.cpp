@@ -1,0 +1,158 @@
+/// \file derive_command.cpp
+/// `pmloci derive MECH.json --out DIR`: re-derives the Type II loci of both actuation cases for
+/// the mechanism's own geometry (exact rationals from the file's decimals) and writes
+///   DIR/<name>.loci.json   coefficient tables (exact rationals and doubles), the factorisation
+///                          and the mechanism fingerprint (a second run with the same mechanism
+///                          only reports that DIR is up to date);
+///   DIR/<name>_type2.gen.hpp  C++ kernels template <class Scalar> (cos/sin of (1.1), x, y, z);
+///   DIR/<name>_type2.tex   LaTeX;  DIR/<name>_type2.txt  text for Maple, Mathematica, SymPy.
+/// Lengths in metres (pmloci's internal unit), orientation by the standard Euler angles (1.1).
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "geometry/mechanism_io.hpp"
+#include "symbolic/emit_cpp.hpp"
+#include "symbolic/ginac_bridge.hpp"
+#include "symbolic/locus_table.hpp"
+#include "symbolic/type2_derivation.hpp"
+
+namespace pmloci::cli {
+
+namespace {
+
+namespace sym = symbolic;
+
+/// FNV-1a 64 of the canonical mechanism text: stable across platforms and runs.
+std::string fingerprint(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream os;
+  os << std::hex << h;
+  return os.str();
+}
+
+std::string file_stem(const std::string& path) {
+  return std::filesystem::path(path).stem().string();
+}
+
+Json factors_json(const std::vector<std::pair<sym::Polynomial, int>>& factors) {
+  Json j = Json::array();
+  for (const auto& [f, m] : factors) j.push_back({{"factor", sym::to_cas_text(f)}, {"multiplicity", m}});
+  return j;
+}
+
+struct Options {
+  std::string mechanism;
+  std::string out;
+  bool force = false;
+};
+
+void run(const Options& o) {
+  const geometry::Mechanism m = [&] {
+    try {
+      return geometry::load_mechanism(o.mechanism);
+    } catch (const geometry::MechanismFileError& e) {
+      throw usage_error(e.what());
+    }
+  }();
+  const std::string canonical = geometry::mechanism_to_json(m, geometry::Units{});
+  const std::string print = fingerprint(canonical);
+  const std::filesystem::path dir(o.out);
+  const std::string stem = file_stem(o.mechanism);
+  const std::filesystem::path json_path = dir / (stem + ".loci.json");
+  if (!o.force && std::filesystem::exists(json_path)) {
+    try {
+      std::ifstream in(json_path);
+      const Json old = Json::parse(in);
+      if (old.value("mechanism_fingerprint", "") == print) {
+        std::cout << "pmloci derive: " << json_path.string() << " is up to date (fingerprint "
+                  << print << ")\n";
+        return;
+      }
+    } catch (const std::exception&) {
+      // Unreadable old output: derive again.
+    }
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw usage_error("--out: cannot create directory \"" + o.out + "\": " + ec.message());
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<sym::SymbolicLeg> legs = sym::mechanism_legs(m);
+  Json out;
+  out["pmloci_version"] = PMLOCI_VERSION;
+  out["command"] = "derive";
+  out["mechanism"] = {{"path", o.mechanism}, {"name", m.name}, {"source", m.source}};
+  out["mechanism_fingerprint"] = print;
+  out["units"] = {{"length", "m"}, {"angle", "rad"}};
+  out["euler"] = "standard (1.1) Q = Rz(phi) Rx(theta) Ry(psi); variables cphi = cos(phi), ...";
+  std::vector<sym::KernelSpec> kernels;
+  std::ostringstream tex, txt;
+  tex << "% Type II loci of " << m.name << " (pmloci derive). Lengths in m.\n";
+  txt << "# Type II loci of " << m.name << " (pmloci derive). Lengths in m; cphi = cos(phi) ...\n";
+  for (auto c : {sym::ActuationCase::case1, sym::ActuationCase::case2}) {
+    const int n = static_cast<int>(c);
+    const sym::Polynomial d = sym::type2_determinant(legs, c);
+    const std::vector<sym::Var> mains = {sym::Var::x, sym::Var::y, sym::Var::z};
+    const sym::ContentSplit split = sym::split_content(d, mains);
+    Json cj = sym::locus_table_json(sym::make_locus_table(d, c));
+    cj["meaning"] = n == 1 ? "det of the line basis of (theta_i2, theta_i3); det(A1) = this * "
+                             "prod_i (-sin Dtheta_i3 / rho_i)"
+                           : "det(A2) of (theta_i1, Dtheta_i3) (eq. (4.38))";
+    cj["content_factors"] = factors_json(split.content_factors);
+    cj["primitive_irreducible"] = split.primitive_irreducible;
+    cj["certificate"] = split.certificate;
+    cj["degree"] = {{"x", d.degree(sym::Var::x)}, {"y", d.degree(sym::Var::y)},
+                    {"z", d.degree(sym::Var::z)}, {"total", d.total_degree(mains)}};
+    cj["monomials_xyz"] = d.collect(mains).size();
+    out["case" + std::to_string(n)] = cj;
+    kernels.push_back({"type2_case" + std::to_string(n) + "_det",
+                       std::string(cj["meaning"]) + ".\nMechanism: " + m.name + ".",
+                       d,
+                       {sym::Var::cphi, sym::Var::sphi, sym::Var::ctheta, sym::Var::stheta,
+                        sym::Var::cpsi, sym::Var::spsi},
+                       n == 1 ? std::vector<sym::Var>{sym::Var::x, sym::Var::y} : mains});
+    tex << "% case " << n << "\n\\[ \\det_{" << n << "} = " << sym::to_latex(d) << " \\]\n";
+    txt << "det_case" << n << " := " << sym::to_cas_text(d) << ";\n";
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out["derivation_seconds"] = seconds;
+  const std::string header = sym::emit_cpp_header(
+      "pmloci derive " + std::filesystem::path(o.mechanism).filename().string(),
+      "Monsarrat (2001), eqs. (4.5), (4.30); mechanism fingerprint " + print,
+      "pmloci_derived::" + std::string("mechanism"), kernels);
+  write_file_atomically((dir / (stem + "_type2.gen.hpp")).string(), header);
+  write_file_atomically((dir / (stem + "_type2.tex")).string(), tex.str());
+  write_file_atomically((dir / (stem + "_type2.txt")).string(), txt.str());
+  write_file_atomically(json_path.string(), out.dump(1) + "\n");
+  std::cout << "pmloci derive: " << m.name << ": both cases derived in " << seconds << " s; wrote "
+            << json_path.string() << " and " << stem << "_type2.{gen.hpp,tex,txt}\n";
+}
+
+}  // namespace
+
+void add_derive_command(CLI::App& app) {
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "derive",
+      "Derive the Type II loci of both actuation cases for this mechanism's geometry (exact "
+      "rationals): coefficient tables (JSON), C++ kernels, LaTeX and CAS text in --out DIR. "
+      "Lengths in m, orientation by the standard Euler angles (1.1).");
+  sub->add_option("mechanism", options->mechanism, "Mechanism file (JSON)")->required();
+  sub->add_option("--out", options->out, "Output directory (created if missing)")->required();
+  sub->add_flag("--force", options->force, "Derive even if DIR holds up-to-date equations");
+  sub->callback([options] { run(*options); });
+}
+
+}  // namespace pmloci::cli
