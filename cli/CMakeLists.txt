@@ -6,10 +6,11 @@ add_executable(pmloci
   jacobian_command.cpp
   fk_command.cpp
   analyze_command.cpp
-  derive_command.cpp)
+  derive_command.cpp
+  classify_command.cpp)
 target_include_directories(pmloci PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pmloci PRIVATE
-  pmloci::geometry pmloci::symbolic CLI11::CLI11 nlohmann_json::nlohmann_json pmloci_warnings)
+  pmloci::geometry pmloci::geometry_exact pmloci::symbolic CLI11::CLI11 nlohmann_json::nlohmann_json pmloci_warnings)
 target_compile_definitions(pmloci PRIVATE
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}"
   PMLOCI_VERSION="${PROJECT_VERSION}")

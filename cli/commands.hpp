@@ -26,4 +26,8 @@ void add_analyze_command(CLI::App& app);
 /// the mechanism's geometry (tables, C++ kernels, LaTeX, CAS text).
 void add_derive_command(CLI::App& app);
 
+/// `pmloci classify MECH.json --pose ... [--exact]`: rank, Grassmann variety, witnesses and the
+/// thesis's sub-cases of the six actuated lines (section 4.2.4), and the certified Type II decision.
+void add_classify_command(CLI::App& app);
+
 }  // namespace pmloci::cli

@@ -4,6 +4,7 @@
 /// and moment m = a x d about the reference origin, for a point a on the line.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace pmloci::geometry {
 

@@ -250,19 +250,18 @@ std::string to_latex(const Polynomial& p) {
     const mpq_class a = abs(c);
     os << (c < 0 ? (first ? "-" : " - ") : (first ? "" : " + "));
     const bool unit = a == 1 && m != 0;
+    std::string factors;
     if (!unit) {
-      if (a.get_den() == 1) {
-        os << a.get_num().get_str();
-      } else {
-        os << "\\frac{" << a.get_num().get_str() << "}{" << a.get_den().get_str() << "}";
-      }
+      factors = a.get_den() == 1 ? a.get_num().get_str()
+                                 : "\\frac{" + a.get_num().get_str() + "}{" + a.get_den().get_str() + "}";
     }
     for (int v = 0; v < kVarCount; ++v) {
       const int e = exponent(m, static_cast<Var>(v));
       if (e == 0) continue;
-      os << " " << latex_var(static_cast<Var>(v));
-      if (e > 1) os << "^{" << e << "}";
+      factors += (factors.empty() ? "" : " ") + latex_var(static_cast<Var>(v));
+      if (e > 1) factors += "^{" + std::to_string(e) + "}";
     }
+    os << factors;
     first = false;
   }
   return os.str();

@@ -8,3 +8,7 @@ if(PMLOCI_BUILD_SYMBOLIC)
   target_link_libraries(pmloci_loci_bench PRIVATE pmloci::symbolic pmloci::loci benchmark::benchmark_main pmloci_warnings)
   target_compile_definitions(pmloci_loci_bench PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 endif()
+
+add_executable(pmloci_exact_bench exact_bench.cpp)
+target_link_libraries(pmloci_exact_bench PRIVATE pmloci::geometry_exact benchmark::benchmark pmloci_warnings)
+target_compile_definitions(pmloci_exact_bench PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")

@@ -829,3 +829,24 @@ TEST(CliDerive, BadInputExitsTwo) {
   EXPECT_TRUE(contains(no_out.err, "--out")) << describe(no_out);
 }
 }  // namespace pmloci::cli_test_derive
+
+namespace pmloci::cli_test_classify {
+// `pmloci classify`: theta = 90 deg is the thesis's sub-case 3b-1 (eq. (4.14)), decided exactly.
+TEST(CliClassify, ThetaNinetyIsSubCase3b1) {
+  const RunResult r = run_cli({"classify", kPrototype, "--pose", "10,0,300,15,90,0", "--exact",
+                               "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(contains(r.out, "3b-1")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\"rank\": 5") || contains(r.out, "\"rank\":5")) << r.out;
+  const RunResult regular = run_cli({"classify", kPrototype, "--pose", "10,0,300,15,10,5"});
+  ASSERT_EQ(regular.exit_code, 0) << describe(regular);
+  EXPECT_TRUE(contains(regular.out, "rank: 6")) << regular.out;
+}
+
+TEST(CliClassify, BadPoseExitsTwo) {
+  const RunResult r = run_cli({"classify", kPrototype, "--pose", "1,2,3"});
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "--pose")) << describe(r);
+}
+}  // namespace pmloci::cli_test_classify
