@@ -131,7 +131,7 @@ void run(const Options& o) {
   const std::string header = sym::emit_cpp_header(
       "pmloci derive " + std::filesystem::path(o.mechanism).filename().string(),
       "Monsarrat (2001), eqs. (4.5), (4.30); mechanism fingerprint " + print,
-      "pmloci_derived::" + std::string("mechanism"), kernels);
+      "pmloci_derived", kernels);
   write_file_atomically((dir / (stem + "_type2.gen.hpp")).string(), header);
   write_file_atomically((dir / (stem + "_type2.tex")).string(), tex.str());
   write_file_atomically((dir / (stem + "_type2.txt")).string(), txt.str());

@@ -16,6 +16,10 @@ namespace pmloci::loci {
 
 namespace gen = generated;
 
+/// Relative tolerance of the conic classification: a coefficient combination of degree n in the
+/// E_i is treated as zero below this times (max |E_i|)^n.
+constexpr double kConicRelativeTolerance = 1e-12;
+
 EulerCosSin euler_cos_sin(const Eigen::Matrix3d& Q) {
   const geometry::EulerAngles e = geometry::euler_from_rotation(Q).angles;
   return {std::cos(e.phi),   std::sin(e.phi), std::cos(e.theta),
@@ -134,32 +138,33 @@ Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q) {
   M << E1, E3 / 2, E4 / 2, E3 / 2, E2, E5 / 2, E4 / 2, E5 / 2, E6;
   k.discriminant3 = M.determinant();
   const double scale = M.cwiseAbs().maxCoeff();
-  const double eps = 1e-12 * scale * scale * scale;
   if (scale == 0.0) {
     k.type = "whole plane";
     return k;
   }
+  // Decisions relative to the size of the coefficients (their scale^2 and scale^3).
+  const double tol = kConicRelativeTolerance;
+  const bool degenerate = std::abs(k.discriminant3) <= tol * scale * scale * scale;
   const Eigen::Matrix2d A = M.topLeftCorner<2, 2>();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(A);
   k.axes = eig.eigenvectors();
-  const bool degenerate = std::abs(k.discriminant3) <= eps;
-  const double delta_eps = 1e-12 * scale * scale;
-  if (std::abs(k.delta) > delta_eps) {
-    k.centre = A.ldlt().solve(-M.topRightCorner<2, 1>());
-    // Constant term after moving the origin to the centre.
-    const double f = E4 / 2 * k.centre.x() + E5 / 2 * k.centre.y() + E6;
-    for (int i = 0; i < 2; ++i) {
-      const double s = -f / eig.eigenvalues()[i];
-      k.semi_axes[i] = std::sqrt(std::abs(s));
-    }
-    if (k.delta > 0) {
-      const bool real = -f / eig.eigenvalues()[0] > 0;
-      k.type = degenerate ? "point" : !real ? "empty" : (std::abs(E1 - E2) <= 1e-12 * scale && std::abs(E3) <= 1e-12 * scale) ? "circle" : "ellipse";
-    } else {
-      k.type = degenerate ? "line pair" : "hyperbola";
-    }
-  } else {
+  if (std::abs(k.delta) <= tol * scale * scale) {
     k.type = degenerate ? "parallel lines" : "parabola";
+    return k;
+  }
+  k.centre = A.ldlt().solve(-M.topRightCorner<2, 1>());
+  // In axes through the centre: lambda_1 u^2 + lambda_2 v^2 + f = 0.
+  const double f = E4 / 2 * k.centre.x() + E5 / 2 * k.centre.y() + E6;
+  for (int i = 0; i < 2; ++i) k.semi_axes[i] = std::sqrt(std::abs(f / eig.eigenvalues()[i]));
+  if (k.delta < 0) {
+    k.type = degenerate ? "line pair" : "hyperbola";
+  } else if (degenerate) {
+    k.type = "point";
+  } else if (-f / eig.eigenvalues()[0] < 0) {
+    k.type = "empty";
+  } else {
+    const bool round = std::abs(E1 - E2) <= tol * scale && std::abs(E3) <= tol * scale;
+    k.type = round ? "circle" : "ellipse";
   }
   return k;
 }

@@ -79,19 +79,19 @@ Polynomial operator*(const Polynomial& a, const Polynomial& b) {
   mpq_class prod;
   for (const auto& [ma, ca] : a.terms_) {
     for (const auto& [mb, cb] : b.terms_) {
-      const Monomial m = ma + mb;  // fields stay < 32: inputs are reduced, degrees checked below
+      const Monomial m = ma + mb;  // fields stay < 32: every input degree is <= 15 (below)
       prod = ca * cb;
       out.add_reduced(m, prod);
     }
   }
-  for (const auto& [m, c] : out.terms_) {
+  // Keep every 5-bit exponent field far from overflowing in the next product.
+  for (const auto& term : out.terms_) {
     for (int v = 0; v < kVarCount; ++v) {
-      if (exponent(m, static_cast<Var>(v)) > 24) {
-        throw std::overflow_error("Polynomial: degree > 24 in " +
+      if (exponent(term.first, static_cast<Var>(v)) > 15) {
+        throw std::overflow_error("Polynomial: degree > 15 in " +
                                   std::string(var_name(static_cast<Var>(v))));
       }
     }
-    (void)c;
   }
   return out;
 }

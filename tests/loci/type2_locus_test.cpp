@@ -164,6 +164,8 @@ TEST(Type2Locus, ConicDiscriminantOfTheFigureCaptions) {
   const double b = 0.207, r = 0.3;
   EXPECT_NEAR(c5.semi_axes[0], std::sqrt(b * b + r * r - 2 * b * r * std::cos(10 * deg)), 1e-12);
   EXPECT_NEAR(c5.centre.norm(), 0.0, 1e-12);
+  // phi = theta = psi = 0: every position satisfies 5a (section 4.2.6.2, item 1).
+  EXPECT_EQ(conic_5a(m300, Eigen::Matrix3d::Identity()).type, "whole plane");
   // Types follow the sign of delta.
   EXPECT_EQ(c3.delta > 0, c3.type == "ellipse" || c3.type == "empty" || c3.type == "point");
   EXPECT_EQ(c4.delta < 0, c4.type == "hyperbola" || c4.type == "line pair");

@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "geometry/actuated_line_basis.hpp"
+#include "geometry/jacobians.hpp"
 #include "symbolic/ginac_bridge.hpp"
 #include "symbolic/locus_table.hpp"
 #include "tests/geometry/test_mechanisms.hpp"
@@ -119,8 +120,9 @@ TEST(Type2Derivation, Case2StructureAndFactorisation) {
   EXPECT_TRUE(s.primitive_irreducible) << s.certificate;
 }
 
-// Oracle: the numeric determinant of the basis matrix (Eigen, double) at random poses, for the
-// exact-rational derivation of a non-symmetric mechanism and of the prototype, both cases.
+// Oracle: det(A) of the numeric Jacobian divided by the leg factors, at 1000 random poses, for
+// the exact-rational derivation of a non-symmetric mechanism and of the prototype, both cases,
+// evaluated through the table file that `pmloci derive` writes; relative 1e-9 (Hadamard scale).
 TEST(Type2Derivation, NumericMechanismsMatchDoubleDeterminant) {
   for (const geometry::Mechanism& m :
        {test::asymmetric_mechanism(),
@@ -144,13 +146,18 @@ TEST(Type2Derivation, NumericMechanismsMatchDoubleDeterminant) {
                                                                      geometry::Joint::theta3}
                                       : std::vector<geometry::Joint>{geometry::Joint::theta1,
                                                                      geometry::Joint::delta_theta3});
-      for (const geometry::Pose& pose : test::random_reachable_poses(mc, 21, 200)) {
-        const auto lines =
-            geometry::actuated_line_basis(geometry::line_basis_legs<double>(mc), pose.p, pose.Q);
-        Eigen::Matrix<double, 6, 6> B;
-        for (int k = 0; k < 6; ++k) B.row(k) = lines[static_cast<std::size_t>(k)].coordinates().transpose();
-        const double expected = B.determinant();
-        EXPECT_NEAR(locus.det_basis(pose), expected, 1e-9 * B.cwiseAbs().rowwise().sum().prod());
+      const auto poses = test::random_reachable_poses(mc, 21, 1000);
+      ASSERT_EQ(poses.size(), 1000u);
+      for (const geometry::Pose& pose : poses) {
+        // det(A) of the numeric Jacobian (geometry/jacobians.hpp) over the leg factors.
+        const geometry::InverseKinematics ik = geometry::solve_ik(mc, pose);
+        const geometry::Jacobians jac = geometry::jacobians(mc, ik);
+        double factor = 1.0, hadamard = 1.0;
+        if (c == ActuationCase::case1) {
+          for (const auto& k : ik.legs) factor *= -k.sin_delta / k.rho;
+        }
+        for (Eigen::Index r = 0; r < 6; ++r) hadamard *= jac.A.row(r).norm();
+        EXPECT_NEAR(locus.det_basis(pose), jac.det_A / factor, 1e-9 * hadamard / std::abs(factor));
       }
     }
   }
