@@ -26,6 +26,7 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/jacobians.hpp"
 #include "geometry/orientation.hpp"
+#include "loci/shell_workspace.hpp"
 
 namespace pmloci::cli {
 
@@ -219,6 +220,35 @@ void run_analyze(const AnalyzeOptions& options) {
   }
   root["poses"] = list;
   root["summary"] = {{"poses", rows.size()}, {"reachable", reachable}};
+  // Leg-length workspace (intersection of the spherical shells of (3.3), z > 0 of (3.8)) at each
+  // orientation of the list.
+  Json workspaces = Json::array();
+  std::string workspace_text;
+  const double volume_unit = std::pow(out_length(1.0, context.units), 3);
+  const std::size_t orientation_count =
+      options.orientation.empty() ? std::size(kOrientationsDeg) : 1;
+  for (std::size_t k = 0; k < orientation_count && k < poses.size(); ++k) {
+    const pmloci::loci::ShellVolume v = pmloci::loci::shell_volume(
+        pmloci::loci::leg_shells(context.mechanism, poses[k].pose.Q), 1e-9, 0.0);
+    const std::array<double, 6>& a = poses[k].values;
+    workspaces.push_back({{"orientation", {{"phi", a[3]}, {"theta", a[4]}, {"psi", a[5]}}},
+                          {"volume", v.volume * volume_unit},
+                          {"error_estimate", v.error_estimate * volume_unit},
+                          {"z_range", {out_length(v.z_min, context.units),
+                                       out_length(v.z_max, context.units)}}});
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "leg-length workspace at (%g, %g, %g) %s: volume %.6g %s^3 (+- %.1e), z > 0\n",
+                  a[3], a[4], a[5], angle_name(context.units).c_str(), v.volume * volume_unit,
+                  length_name(context.units).c_str(), v.error_estimate * volume_unit);
+    workspace_text += line;
+  }
+  root["leg_length_workspace"] = {
+      {"definition", "intersection of the shells r_in <= |p - (p_i0 - Q b_i)| <= r_out of (3.3) "
+                     "over all legs, z > 0 (3.8); volume by adaptive Gauss-Kronrod over z-sections "
+                     "bounded by exact circular arcs"},
+      {"volume_unit", length_name(context.units) + "^3"},
+      {"orientations", workspaces}};
 
   fs::create_directories(options.out, ec);
   if (ec) {
@@ -227,7 +257,7 @@ void run_analyze(const AnalyzeOptions& options) {
   }
   const std::string file = (fs::path(options.out) / "analysis.json").string();
   write_file_atomically(file, root.dump(2) + "\n");
-  std::cout << table(context, rows, file);
+  std::cout << table(context, rows, file) << workspace_text;
   std::cout.flush();
   if (!std::cout) throw runtime_failure("stdout: write failed");
 }

@@ -1,6 +1,6 @@
 # pmloci::loci: workspaces and singularity loci. Depends on pmloci::geometry only; compiles the
 # checked-in generated kernels of generated/.
-add_library(pmloci_loci STATIC type2_locus.cpp)
+add_library(pmloci_loci STATIC type2_locus.cpp shell_workspace.cpp)
 add_library(pmloci::loci ALIAS pmloci_loci)
 target_include_directories(pmloci_loci PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)

@@ -2,7 +2,7 @@
 # outputs; the library (pmloci::geometry) is the oracle for the numbers.
 add_executable(pmloci_cli_tests cli_test.cpp)
 target_link_libraries(pmloci_cli_tests PRIVATE
-  pmloci::geometry nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
+  pmloci::geometry pmloci::loci nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
 target_compile_definitions(pmloci_cli_tests PRIVATE
   PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>"
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")

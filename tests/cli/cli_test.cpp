@@ -21,6 +21,7 @@
 #include "geometry/jacobians.hpp"
 #include "geometry/mechanism.hpp"
 #include "geometry/mechanism_io.hpp"
+#include "loci/shell_workspace.hpp"
 #include "geometry/pose.hpp"
 
 namespace {
@@ -850,3 +851,21 @@ TEST(CliClassify, BadPoseExitsTwo) {
   EXPECT_TRUE(contains(r.err, "--pose")) << describe(r);
 }
 }  // namespace pmloci::cli_test_classify
+
+namespace pmloci::cli_test_workspace {
+// Oracle: the library (loci::shell_volume) for the volume reported by the main job, in mm^3.
+TEST(CliAnalyze, ReportsTheLegLengthWorkspaceVolume) {
+  TempDir dir;
+  const RunResult r = run_cli({"analyze", "--out", dir.path().string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "analysis.json"));
+  const auto& w = j["leg_length_workspace"];
+  EXPECT_EQ(w["volume_unit"], "mm^3");
+  ASSERT_EQ(w["orientations"].size(), 2u);
+  const g::Mechanism m = g::load_mechanism(kPrototype);
+  const auto shells = loci::leg_shells(m, g::rotation_from_euler({15 * M_PI / 180, 0, 0}));
+  const double expected = loci::shell_volume(shells, 1e-9, 0.0).volume * 1e9;
+  EXPECT_NEAR(w["orientations"][0]["volume"].get<double>(), expected, 1e-9 * expected);
+  EXPECT_TRUE(contains(r.out, "leg-length workspace")) << r.out;
+}
+}  // namespace pmloci::cli_test_workspace

@@ -1,0 +1,187 @@
+#include "loci/shell_workspace.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/check.hpp"
+
+namespace pmloci::loci {
+
+namespace {
+
+/// A circle of a section: the trace of one sphere (outer or inner) of one leg.
+struct Circle {
+  Eigen::Vector2d c;
+  double r;
+  bool outer;
+  int leg;
+};
+
+/// Relative tolerance of the membership test of arc midpoints (they lie at a finite distance
+/// from every other circle, so any small value works).
+constexpr double kMembershipTolerance = 1e-12;
+
+bool satisfies(const std::vector<LegShell>& shells, int skip_leg, bool skip_outer,
+               const Eigen::Vector3d& p) {
+  for (std::size_t j = 0; j < shells.size(); ++j) {
+    const double d2 = (p - shells[j].centre).squaredNorm();
+    const double scale = shells[j].r_out * shells[j].r_out;
+    const bool own = static_cast<int>(j) == skip_leg;
+    if (!(own && skip_outer) && d2 > shells[j].r_out * shells[j].r_out * (1 + kMembershipTolerance)) {
+      return false;
+    }
+    if (!(own && !skip_outer) && d2 < shells[j].r_in * shells[j].r_in - kMembershipTolerance * scale) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Green's theorem 1/2 (x dy - y dx) along the counter-clockwise arc of (c, r) from a to b.
+double arc_area(const Eigen::Vector2d& c, double r, double a, double b) {
+  return 0.5 * (r * r * (b - a) + r * (c.x() * (std::sin(b) - std::sin(a)) -
+                                       c.y() * (std::cos(b) - std::cos(a))));
+}
+
+}  // namespace
+
+std::vector<LegShell> leg_shells(const geometry::Mechanism& m, const Eigen::Matrix3d& Q) {
+  std::vector<LegShell> shells;
+  for (const geometry::Leg& leg : m.legs) {
+    shells.push_back(LegShell{leg.base - Q * leg.platform,
+                              std::max(leg.min_length(), std::abs(leg.l5 - leg.l1)),
+                              leg.max_length()});
+  }
+  return shells;
+}
+
+bool in_shells(const std::vector<LegShell>& shells, const Eigen::Vector3d& p) {
+  for (const LegShell& s : shells) {
+    const double d = (p - s.centre).norm();
+    if (d < s.r_in || d > s.r_out) return false;
+  }
+  return true;
+}
+
+ShellSection shell_section(const std::vector<LegShell>& shells, double z) {
+  ShellSection out;
+  out.z = z;
+  std::vector<Circle> circles;
+  for (std::size_t i = 0; i < shells.size(); ++i) {
+    const double dz = z - shells[i].centre.z();
+    const Eigen::Vector2d c = shells[i].centre.head<2>();
+    if (std::abs(dz) >= shells[i].r_out) return out;  // empty section
+    circles.push_back({c, std::sqrt(shells[i].r_out * shells[i].r_out - dz * dz), true,
+                       static_cast<int>(i)});
+    if (std::abs(dz) < shells[i].r_in) {
+      circles.push_back({c, std::sqrt(shells[i].r_in * shells[i].r_in - dz * dz), false,
+                         static_cast<int>(i)});
+    }
+  }
+  for (std::size_t a = 0; a < circles.size(); ++a) {
+    const Circle& ca = circles[a];
+    std::vector<double> cuts;
+    for (std::size_t b = 0; b < circles.size(); ++b) {
+      if (b == a) continue;
+      const Circle& cb = circles[b];
+      const Eigen::Vector2d d = cb.c - ca.c;
+      const double dist = d.norm();
+      if (dist == 0.0 || dist >= ca.r + cb.r || dist <= std::abs(ca.r - cb.r)) continue;
+      // Angle of the chord's midpoint direction and half-angle of the chord seen from ca.c.
+      const double base = std::atan2(d.y(), d.x());
+      const double cos_h = (ca.r * ca.r + dist * dist - cb.r * cb.r) / (2 * ca.r * dist);
+      const double h = std::acos(std::clamp(cos_h, -1.0, 1.0));
+      cuts.push_back(base - h);
+      cuts.push_back(base + h);
+    }
+    for (double& t : cuts) {  // to [0, 2 pi)
+      t = std::remainder(t, 2 * M_PI);
+      if (t < 0.0) t += 2 * M_PI;
+    }
+    std::sort(cuts.begin(), cuts.end());
+    if (cuts.empty()) cuts = {0.0};
+    const std::size_t n = cuts.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const double from = cuts[k], to = k + 1 < n ? cuts[k + 1] : cuts[0] + 2 * M_PI;
+      if (to - from <= 0.0) continue;
+      const double mid = 0.5 * (from + to);
+      const Eigen::Vector3d p(ca.c.x() + ca.r * std::cos(mid), ca.c.y() + ca.r * std::sin(mid), z);
+      if (!satisfies(shells, ca.leg, ca.outer, p)) continue;
+      out.arcs.push_back({ca.c, ca.r, from, to, ca.outer, ca.leg});
+      const double piece = arc_area(ca.c, ca.r, from, to);
+      out.area += ca.outer ? piece : -piece;
+    }
+  }
+  out.area = std::max(out.area, 0.0);
+  return out;
+}
+
+namespace {
+
+/// Gauss-Kronrod 7-15 nodes and weights on [-1, 1].
+constexpr double kXk[8] = {0.991455371120813, 0.949107912342759, 0.864864423359769,
+                           0.741531185599394, 0.586087235467691, 0.405845151377397,
+                           0.207784955007898, 0.0};
+constexpr double kWk[8] = {0.022935322010529, 0.063092092629979, 0.104790010322250,
+                           0.140653259715525, 0.169004726639267, 0.190350578064785,
+                           0.204432940075298, 0.209482141084728};
+constexpr double kWg[4] = {0.129484966168870, 0.279705391489277, 0.381830050505119,
+                           0.417959183673469};  // at kXk[1], kXk[3], kXk[5], kXk[7]
+
+}  // namespace
+
+ShellVolume shell_volume(const std::vector<LegShell>& shells, double tolerance, double z_floor) {
+  PMLOCI_CHECK_ARG(tolerance > 0.0 && std::isfinite(tolerance),
+                   "tolerance must be a finite number > 0 [m^3], got " << tolerance);
+  PMLOCI_CHECK_ARG(!shells.empty(), "needs at least one shell");
+  ShellVolume v;
+  v.z_min = z_floor;
+  v.z_max = std::numeric_limits<double>::infinity();
+  std::vector<double> breaks;
+  for (const LegShell& s : shells) {
+    v.z_min = std::max(v.z_min, s.centre.z() - s.r_out);
+    v.z_max = std::min(v.z_max, s.centre.z() + s.r_out);
+    for (double e : {s.centre.z() - s.r_out, s.centre.z() + s.r_out, s.centre.z() - s.r_in,
+                     s.centre.z() + s.r_in}) {
+      breaks.push_back(e);
+    }
+  }
+  if (!(v.z_max > v.z_min)) return v;
+  breaks.push_back(v.z_min);
+  breaks.push_back(v.z_max);
+  std::sort(breaks.begin(), breaks.end());
+  std::vector<std::pair<double, double>> todo;
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    const double a = std::max(breaks[k], v.z_min), b = std::min(breaks[k + 1], v.z_max);
+    if (b > a) todo.emplace_back(a, b);
+  }
+  // Adaptive bisection, error budget proportional to the interval length.
+  const double length = v.z_max - v.z_min;
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    double kronrod = 0.0, gauss = 0.0;
+    for (int i = 0; i < 8; ++i) {
+      const double fp = shell_section(shells, mid + half * kXk[i]).area;
+      const double fm = i < 7 ? shell_section(shells, mid - half * kXk[i]).area : 0.0;
+      v.sections += i < 7 ? 2 : 1;
+      kronrod += kWk[i] * (fp + fm);
+      if (i % 2 == 1) gauss += kWg[i / 2] * (i == 7 ? fp : fp + fm);
+    }
+    kronrod *= half;
+    gauss *= half;
+    const double err = std::abs(kronrod - gauss);
+    if (err <= tolerance * (b - a) / length || half < 1e-9) {
+      v.volume += kronrod;
+      v.error_estimate += err;
+    } else {
+      todo.emplace_back(a, mid);
+      todo.emplace_back(mid, b);
+    }
+  }
+  return v;
+}
+
+}  // namespace pmloci::loci
