@@ -30,4 +30,7 @@ void add_derive_command(CLI::App& app);
 /// thesis's sub-cases of the six actuated lines (section 4.2.4), and the certified Type II decision.
 void add_classify_command(CLI::App& app);
 
+/// `pmloci plot MECH.json ...`: workspace z-sections with the Type II conic (Fig. 4.6).
+void add_plot_command(CLI::App& app);
+
 }  // namespace pmloci::cli

@@ -1,4 +1,7 @@
-# pmloci::plotting: figures and meshes (to come). Depends on pmloci::loci only.
-add_library(pmloci_plotting INTERFACE)
+# pmloci::plotting: figures (gnuplot scripts + data, rendered to SVG and PNG). Depends on
+# pmloci::loci only.
+add_library(pmloci_plotting STATIC section_figure.cpp)
 add_library(pmloci::plotting ALIAS pmloci_plotting)
-target_link_libraries(pmloci_plotting INTERFACE pmloci::loci)
+target_include_directories(pmloci_plotting PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)
+target_link_libraries(pmloci_plotting PUBLIC pmloci::loci PRIVATE pmloci_warnings)

@@ -13,6 +13,7 @@ gtest_discover_tests(pmloci_geometry_tests TEST_PREFIX "geometry." PROPERTIES LA
 
 add_subdirectory(geometry/exact)
 add_subdirectory(loci)
+add_subdirectory(plotting)
 if(PMLOCI_BUILD_SYMBOLIC)
   add_subdirectory(symbolic)
 endif()

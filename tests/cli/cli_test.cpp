@@ -869,3 +869,18 @@ TEST(CliAnalyze, ReportsTheLegLengthWorkspaceVolume) {
   EXPECT_TRUE(contains(r.out, "leg-length workspace")) << r.out;
 }
 }  // namespace pmloci::cli_test_workspace
+
+namespace pmloci::cli_test_plot {
+TEST(CliPlot, WritesTheFigureAndItsSources) {
+  TempDir dir;
+  const RunResult r = run_cli({"plot", PMLOCI_DATA_DIR "/mechanisms/figure_b207_r300.json", "--out",
+                               dir.path().string(), "--z", "250,350"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  for (const std::string ext : {".svg", ".png", ".gp", ".dat"}) {
+    EXPECT_TRUE(fs::exists(dir.path() / ("workspace_sections" + ext))) << ext;
+  }
+  const RunResult bad = run_cli({"plot", kPrototype, "--out", dir.path().string(), "--z", "abc"});
+  EXPECT_EQ(bad.exit_code, 2) << describe(bad);
+  EXPECT_TRUE(contains(bad.err, "--z")) << describe(bad);
+}
+}  // namespace pmloci::cli_test_plot
