@@ -33,4 +33,7 @@ void add_classify_command(CLI::App& app);
 /// `pmloci plot MECH.json ...`: workspace z-sections with the Type II conic (Fig. 4.6).
 void add_plot_command(CLI::App& app);
 
+/// `pmloci dexterity MECH.json ...`: dexterity map on an (x, y) grid (Fig. 3.9).
+void add_dexterity_command(CLI::App& app);
+
 }  // namespace pmloci::cli

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     cli::add_derive_command(app);
     cli::add_classify_command(app);
     cli::add_plot_command(app);
+    cli::add_dexterity_command(app);
     std::vector<std::string> known;
     std::string expected_subcommand = "expected one of";
     for (const CLI::App* sub : app.get_subcommands({})) {

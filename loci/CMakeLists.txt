@@ -1,7 +1,8 @@
 # pmloci::loci: workspaces and singularity loci. Depends on pmloci::geometry only; compiles the
 # checked-in generated kernels of generated/.
-add_library(pmloci_loci STATIC type2_locus.cpp shell_workspace.cpp)
+find_package(Threads REQUIRED)
+add_library(pmloci_loci STATIC type2_locus.cpp shell_workspace.cpp dexterity_map.cpp)
 add_library(pmloci::loci ALIAS pmloci_loci)
 target_include_directories(pmloci_loci PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)
-target_link_libraries(pmloci_loci PUBLIC pmloci::geometry PRIVATE nlohmann_json::nlohmann_json pmloci_warnings)
+target_link_libraries(pmloci_loci PUBLIC pmloci::geometry Threads::Threads PRIVATE nlohmann_json::nlohmann_json pmloci_warnings)

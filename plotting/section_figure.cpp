@@ -12,6 +12,7 @@
 #include "geometry/orientation.hpp"
 #include "loci/shell_workspace.hpp"
 #include "loci/type2_locus.hpp"
+#include "plotting/gnuplot.hpp"
 
 namespace pmloci::plotting {
 
@@ -78,11 +79,7 @@ std::vector<Curve> conic_pieces(const loci::Conic5a& k, const std::vector<loci::
   return pieces;
 }
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string fmt(double v) { return gnuplot_number(v); }
 
 }  // namespace
 
@@ -191,15 +188,7 @@ SectionFigure plot_workspace_sections(const geometry::Mechanism& m, const Eigen:
     os << gp.str();
     if (!os) throw std::runtime_error("cannot write " + fig.script);
   }
-  const std::string command = "cd '" + fs::path(dir).string() + "' && gnuplot '" +
-                              fs::path(fig.script).filename().string() + "' 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("cannot run gnuplot");
-  std::string output;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, pipe) != nullptr) output += buf;
-  const int status = pclose(pipe);
-  if (status != 0) throw std::runtime_error("gnuplot failed (" + std::to_string(status) + "): " + output);
+  run_gnuplot(fs::path(dir).string(), fs::path(fig.script).filename().string());
   return fig;
 }
 

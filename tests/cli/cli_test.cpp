@@ -884,3 +884,21 @@ TEST(CliPlot, WritesTheFigureAndItsSources) {
   EXPECT_TRUE(contains(bad.err, "--z")) << describe(bad);
 }
 }  // namespace pmloci::cli_test_plot
+
+namespace pmloci::cli_test_dexterity {
+TEST(CliDexterity, WritesMapSummaryAndFigure) {
+  TempDir dir;
+  const RunResult r = run_cli({"dexterity", PMLOCI_DATA_DIR "/mechanisms/optimum_1_constant_orientation_table_3_2.json",
+                               "--out", dir.path().string(), "--n", "21"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  for (const std::string f : {"dexterity.csv", "dexterity.json", "dexterity.png", "dexterity.svg"}) {
+    EXPECT_TRUE(fs::exists(dir.path() / f)) << f;
+  }
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "dexterity.json"));
+  EXPECT_GT(j["reachable_nodes"].get<int>(), 0);
+  EXPECT_TRUE(contains(read_text(dir.path() / "dexterity.csv"), "x[mm],y[mm],dexterity"));
+  const RunResult bad = run_cli({"dexterity", kPrototype, "--out", dir.path().string(), "--n", "1"});
+  EXPECT_EQ(bad.exit_code, 2) << describe(bad);
+  EXPECT_TRUE(contains(bad.err, "--n")) << describe(bad);
+}
+}  // namespace pmloci::cli_test_dexterity

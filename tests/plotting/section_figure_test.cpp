@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "geometry/mechanism_io.hpp"
+#include "plotting/dexterity_figure.hpp"
 #include "geometry/orientation.hpp"
 #include "tests/geometry/test_mechanisms.hpp"
 
@@ -59,6 +60,26 @@ TEST(SectionFigure, Fig46StyleFigureIsComplete) {
   EXPECT_GT(png.size(), 10000u);
   EXPECT_TRUE(std::filesystem::exists(f.script));
   EXPECT_TRUE(std::filesystem::exists(f.data));
+  std::filesystem::remove_all(dir);
+}
+
+// Oracle: the map itself. The dexterity figure has the requested size, a colour bar label and
+// is not blank.
+TEST(DexterityFigure, ImageWithColourBar) {
+  const geometry::Mechanism m = geometry::load_mechanism(test::mechanism_path("optimum_1_constant_orientation_table_3_2.json"));
+  const loci::DexterityMap map = loci::dexterity_map(
+      m, geometry::rotation_from_euler({15 * M_PI / 180, 0, 0}), 0.2, {0, 0}, 0.3, 31);
+  const std::string dir = ::testing::TempDir() + "/pmloci_dexterity_figure_test";
+  std::filesystem::remove_all(dir);
+  const DexterityFigure f = plot_dexterity_map(map, dir, "dexterity", "test");
+  const std::string svg = read(f.svg);
+  EXPECT_NE(svg.find("dexterity (inverse condition number)"), std::string::npos);
+  EXPECT_NE(svg.find("x [mm]"), std::string::npos);
+  const std::string png = read(f.png);
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(big_endian(png, 16), 640u);
+  EXPECT_EQ(big_endian(png, 20), 560u);
+  EXPECT_GT(png.size(), 10000u);
   std::filesystem::remove_all(dir);
 }
 
