@@ -74,13 +74,8 @@ std::vector<ListedPose> pose_list(const AnalyzeOptions& options, const Context& 
   };
   std::vector<Orientation> orientations;
   if (!options.orientation.empty()) {
-    const std::vector<double> v =
-        parse_number_list(options.orientation, 3, "--orientation",
-                          "phi,theta,psi in " + angle_name(context.units) + " (" +
-                              euler_name(context.euler) + " Euler angles)");
-    const g::EulerAngles e{in_angle(v[0], context.units), in_angle(v[1], context.units),
-                           in_angle(v[2], context.units)};
-    orientations.push_back({rotation_from_angles(e, context.euler), true, {v[0], v[1], v[2]}});
+    const OrientationInput o = parse_orientation(options.orientation, "--orientation", context);
+    orientations.push_back({rotation_from_angles(o.angles, context.euler), true, o.given});
   } else {
     const double deg = M_PI / 180.0;
     for (const auto& o : kOrientationsDeg) {

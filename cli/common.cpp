@@ -620,3 +620,20 @@ void add_characteristic_length_option(CLI::App& app, std::string& text) {
 }
 
 }  // namespace pmloci::cli
+
+namespace pmloci::cli {
+
+OrientationInput parse_orientation(const std::string& text, const std::string& option,
+                                   const Context& context) {
+  const std::vector<double> v =
+      parse_number_list(text, 3, option,
+                        "phi,theta,psi in " + angle_name(context.units) + " (" +
+                            euler_name(context.euler) + " Euler angles)");
+  OrientationInput o;
+  o.given = {v[0], v[1], v[2]};
+  o.angles = {in_angle(v[0], context.units), in_angle(v[1], context.units),
+              in_angle(v[2], context.units)};
+  return o;
+}
+
+}  // namespace pmloci::cli

@@ -114,6 +114,16 @@ struct PoseInput {
 /// Rotation of three Euler angles [rad] in `euler`.
 Eigen::Matrix3d rotation_from_angles(const geometry::EulerAngles& angles, EulerConvention euler);
 
+/// An --orientation option: the three numbers as given (angle unit) and the angles [rad].
+struct OrientationInput {
+  std::array<double, 3> given{};
+  geometry::EulerAngles angles;
+};
+/// Parses "phi,theta,psi" in the context's angle unit and Euler convention.
+/// @throws CliError (exit 2) naming `option` and the expected form.
+OrientationInput parse_orientation(const std::string& text, const std::string& option,
+                                   const Context& context);
+
 /// Pose from six numbers x, y, z [length unit], phi, theta, psi [angle unit, convention `euler`].
 PoseInput pose_from_values(const std::array<double, 6>& values, const geometry::Units& units,
                            EulerConvention euler);

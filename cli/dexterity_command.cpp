@@ -30,11 +30,9 @@ struct DexterityOptions {
 void run(const DexterityOptions& o) {
   const Context context = make_context(o.mechanism, o.common);
   const std::string len = length_name(context.units), ang = angle_name(context.units);
-  const std::vector<double> a = parse_number_list(
-      o.orientation, 3, "--orientation",
-      "phi,theta,psi in " + ang + " (" + euler_name(context.euler) + " Euler angles)");
-  const geometry::EulerAngles e{in_angle(a[0], context.units), in_angle(a[1], context.units),
-                                in_angle(a[2], context.units)};
+  const OrientationInput orientation = parse_orientation(o.orientation, "--orientation", context);
+  const geometry::EulerAngles& e = orientation.angles;
+  const std::array<double, 3>& a = orientation.given;
   const double z = in_length(parse_number(o.z, "--z", "a height in " + len), context.units);
   const double w =
       in_length(parse_number(o.half_width, "--half-width", "a length > 0 in " + len), context.units);

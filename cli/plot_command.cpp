@@ -23,12 +23,7 @@ struct PlotOptions {
 
 void run(const PlotOptions& o) {
   const Context context = make_context(o.mechanism, o.common);
-  const std::vector<double> a =
-      parse_number_list(o.orientation, 3, "--orientation",
-                        "phi,theta,psi in " + angle_name(context.units) + " (" +
-                            euler_name(context.euler) + " Euler angles)");
-  const geometry::EulerAngles e{in_angle(a[0], context.units), in_angle(a[1], context.units),
-                                in_angle(a[2], context.units)};
+  const geometry::EulerAngles e = parse_orientation(o.orientation, "--orientation", context).angles;
   std::vector<double> z;
   for (const std::string& t : split(o.heights, ',')) {
     z.push_back(in_length(
