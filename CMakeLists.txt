@@ -35,6 +35,7 @@ set(PMLOCI_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
 add_subdirectory(geometry)
 add_subdirectory(loci)
+add_subdirectory(stiffness)
 add_subdirectory(plotting)
 if(PMLOCI_BUILD_SYMBOLIC)
   add_subdirectory(symbolic)

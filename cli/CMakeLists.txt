@@ -1,6 +1,8 @@
-# pmloci: the command-line tool, a thin layer over pmloci::geometry (STYLE.md section 8).
-add_executable(pmloci
-  main.cpp
+# pmloci: the command-line tool, a thin layer over the library modules (STYLE.md section 8).
+# The subcommands form the static library pmloci_cli, linked by the tool (main.cpp) and by the
+# MPI sweep driver pmloci-mpi (mpi_sweep_main.cpp, built when MPI is found).
+add_library(pmloci_cli STATIC
+  app.cpp
   common.cpp
   ik_command.cpp
   jacobian_command.cpp
@@ -9,10 +11,33 @@ add_executable(pmloci
   derive_command.cpp
   classify_command.cpp
   plot_command.cpp
-  dexterity_command.cpp)
-target_include_directories(pmloci PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(pmloci PRIVATE
-  pmloci::geometry pmloci::geometry_exact pmloci::loci pmloci::plotting pmloci::symbolic CLI11::CLI11 nlohmann_json::nlohmann_json pmloci_warnings)
-target_compile_definitions(pmloci PRIVATE
+  report.cpp
+  dexterity_command.cpp
+  workspace_command.cpp
+  sweep_command.cpp
+  export_command.cpp
+  sections_command.cpp
+  stiffness_command.cpp)
+target_include_directories(pmloci_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pmloci_cli PUBLIC
+  pmloci::geometry pmloci::geometry_exact pmloci::loci pmloci::plotting pmloci::stiffness pmloci::symbolic CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE pmloci_warnings)
+target_compile_definitions(pmloci_cli PUBLIC
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}"
-  PMLOCI_VERSION="${PROJECT_VERSION}")
+  PMLOCI_VERSION="${PROJECT_VERSION}"
+  PMLOCI_GENERATED_DIR="${PROJECT_SOURCE_DIR}/loci/generated")
+
+add_executable(pmloci main.cpp)
+target_link_libraries(pmloci PRIVATE pmloci_cli pmloci_warnings)
+
+option(PMLOCI_WITH_MPI "Build the MPI sweep driver pmloci-mpi when MPI is found" ON)
+if(PMLOCI_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    add_executable(pmloci_mpi mpi_sweep_main.cpp)
+    set_target_properties(pmloci_mpi PROPERTIES OUTPUT_NAME pmloci-mpi)
+    target_link_libraries(pmloci_mpi PRIVATE pmloci_cli MPI::MPI_CXX pmloci_warnings)
+    message(STATUS "pmloci: MPI found (${MPIEXEC_EXECUTABLE}); building pmloci-mpi")
+  else()
+    message(STATUS "pmloci: MPI not found; pmloci-mpi is not built")
+  endif()
+endif()

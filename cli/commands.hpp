@@ -5,6 +5,10 @@
 /// bad input (exit 2) and runtime failures (exit 1).
 
 #include <CLI/CLI.hpp>
+#include <cstddef>
+#include <functional>
+
+#include "loci/design_sweep.hpp"
 
 namespace pmloci::cli {
 
@@ -35,5 +39,35 @@ void add_plot_command(CLI::App& app);
 
 /// `pmloci dexterity MECH.json ...`: dexterity map on an (x, y) grid (Fig. 3.9).
 void add_dexterity_command(CLI::App& app);
+
+/// `pmloci stiffness MECH.json (--pose ... | --grid ...) | --legs FILE.json`: VJM stiffness
+/// (Pashkevich, Chablat, Wenger 2008), 6 x 6 matrix, eigenvalues, compliance, maps.
+void add_stiffness_command(CLI::App& app);
+
+/// `pmloci export MECH.json --what locus1|locus2|workspace ...`: CAD mesh of a Type II locus
+/// surface or of the workspace boundary (sections 4.2.8, 4.3.5).
+void add_export_command(CLI::App& app);
+
+/// `pmloci workspace MECH.json ...`: V1 with the constraints of section 3.3, or V2 (section 3.4).
+void add_workspace_command(CLI::App& app);
+
+/// `pmloci sweep MECH.json --alpha1 a:b:n --r a:b:n ...`: V1 or V2 over a design grid.
+void add_sweep_command(CLI::App& app);
+
+/// How `sweep` evaluates its index range: the local parallel loop by default
+/// (loci::evaluate_sweep), or a distributed one (the MPI driver). `writes_output` false: the
+/// process computes but neither writes the output file nor prints the summary.
+struct SweepBackend {
+  std::function<loci::SweepResult(const loci::SweepSpec&, std::size_t, std::size_t,
+                                  const loci::ParallelOptions&)>
+      evaluate = loci::evaluate_sweep;
+  bool writes_output = true;
+};
+/// `sweep` with the given backend (same options and output as add_sweep_command(app)).
+void add_sweep_command(CLI::App& app, const SweepBackend& backend);
+
+/// `pmloci sections MECH.json --case 1|2 --out FILE.csv|json ...`: z-sections of the Type II
+/// locus (section 4.3.5), the conic type map, the singularity-free region around a position.
+void add_sections_command(CLI::App& app);
 
 }  // namespace pmloci::cli

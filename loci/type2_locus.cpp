@@ -16,10 +16,6 @@ namespace pmloci::loci {
 
 namespace gen = generated;
 
-/// Relative tolerance of the conic classification: a coefficient combination of degree n in the
-/// E_i is treated as zero below this times (max |E_i|)^n.
-constexpr double kConicRelativeTolerance = 1e-12;
-
 EulerCosSin euler_cos_sin(const Eigen::Matrix3d& Q) {
   const geometry::EulerAngles e = geometry::euler_from_rotation(Q).angles;
   return {std::cos(e.phi),   std::sin(e.phi), std::cos(e.theta),
@@ -116,22 +112,35 @@ Type2Locus type2_locus_case2(const geometry::Mechanism& m) {
   return Type2Locus::family(m, ActuationCase::case2);
 }
 
-Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q) {
-  PMLOCI_CHECK_ARG(m.family.has_value(), "mechanism \"" << m.name
-                                                         << "\" is not of the equilateral family");
-  const EulerCosSin t = euler_cos_sin(Q);
-  double c[gen::type2_case1_conic_size];
-  gen::type2_case1_conic_coefficients(m.family->b, m.family->r, t.cphi, t.sphi, t.ctheta, t.stheta,
-                                      t.cpsi, t.spsi, c);
-  Conic5a k;
-  // Map the generated monomials to E1 x^2 + E2 y^2 + E3 xy + E4 x + E5 y + E6.
-  for (double& e : k.E) e = 0.0;
-  for (int i = 0; i < gen::type2_case1_conic_size; ++i) {
-    const int ex = gen::type2_case1_conic_monomials[i][0], ey = gen::type2_case1_conic_monomials[i][1];
-    const int slot = ex == 2 ? 0 : ey == 2 ? 1 : (ex == 1 && ey == 1) ? 2 : ex == 1 ? 3 : ey == 1 ? 4 : 5;
-    k.E[slot] = c[i];
+namespace {
+
+/// Slot of the monomial x^ex y^ey in (E1, ..., E6) = (x^2, y^2, xy, x, y, 1); -1 if the monomial
+/// is not of a conic.
+int conic_slot(int ex, int ey) {
+  if (ex < 0 || ey < 0 || ex + ey > 2) return -1;
+  return ex == 2 ? 0 : ey == 2 ? 1 : (ex == 1 && ey == 1) ? 2 : ex == 1 ? 3 : ey == 1 ? 4 : 5;
+}
+
+}  // namespace
+
+std::array<double, 6> conic_coefficients(const XyzPolynomial& f) {
+  std::array<double, 6> E{0, 0, 0, 0, 0, 0};
+  for (std::size_t k = 0; k < f.exponents.size(); ++k) {
+    const auto& e = f.exponents[k];
+    const int slot = e[2] == 0 ? conic_slot(e[0], e[1]) : -1;
+    PMLOCI_CHECK_ARG(slot >= 0,
+                     "conic_coefficients(): expected a polynomial of degree <= 2 in (x, y) "
+                     "without z (the case-1 locus), got the monomial x^"
+                         << e[0] << " y^" << e[1] << " z^" << e[2]);
+    E[static_cast<std::size_t>(slot)] += f.coefficients[k];
   }
-  const double E1 = k.E[0], E2 = k.E[1], E3 = k.E[2], E4 = k.E[3], E5 = k.E[4], E6 = k.E[5];
+  return E;
+}
+
+Conic5a classify_conic(const std::array<double, 6>& E) {
+  Conic5a k;
+  for (std::size_t i = 0; i < 6; ++i) k.E[i] = E[i];
+  const double E1 = E[0], E2 = E[1], E3 = E[2], E4 = E[3], E5 = E[4], E6 = E[5];
   k.delta = E1 * E2 - E3 * E3 / 4.0;
   k.delta_normalised = E1 != 0.0 ? k.delta / (E1 * E1) : std::nan("");
   Eigen::Matrix3d M;
@@ -167,6 +176,52 @@ Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q) {
     k.type = round ? "circle" : "ellipse";
   }
   return k;
+}
+
+Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q) {
+  PMLOCI_CHECK_ARG(m.family.has_value(), "mechanism \"" << m.name
+                                                         << "\" is not of the equilateral family");
+  return conic_5a(Type2Locus::family(m, ActuationCase::case1), Q);
+}
+
+Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q) {
+  PMLOCI_CHECK_ARG(case1.actuation() == ActuationCase::case1,
+                   "conic_5a(): needs the case-1 locus (the 5a conic), got case 2");
+  const EulerCosSin t = euler_cos_sin(Q);
+  std::array<double, 6> E{0, 0, 0, 0, 0, 0};
+  if (case1.family_) {
+    double c[gen::type2_case1_conic_size];
+    gen::type2_case1_conic_coefficients(case1.b_, case1.r_, t.cphi, t.sphi, t.ctheta, t.stheta,
+                                        t.cpsi, t.spsi, c);
+    // Map the generated monomials to E1 x^2 + E2 y^2 + E3 xy + E4 x + E5 y + E6.
+    for (int i = 0; i < gen::type2_case1_conic_size; ++i) {
+      const int slot = conic_slot(gen::type2_case1_conic_monomials[i][0],
+                                  gen::type2_case1_conic_monomials[i][1]);
+      E[static_cast<std::size_t>(slot)] = c[i];
+    }
+    return classify_conic(E);
+  }
+  // A derived table: collapse it as at_orientation() does, with the magnitudes sum |term| of
+  // every slot for the rounding test.
+  const double trig[6] = {t.cphi, t.sphi, t.ctheta, t.stheta, t.cpsi, t.spsi};
+  std::array<double, 6> magnitude{0, 0, 0, 0, 0, 0};
+  for (const LocusTable::Term& term : case1.table_.terms) {
+    const int slot = term.exponents[2] == 0 ? conic_slot(term.exponents[0], term.exponents[1]) : -1;
+    PMLOCI_CHECK_ARG(slot >= 0, "conic_5a(): expected a case-1 table of degree <= 2 in (x, y) "
+                                "without z, got the monomial x^"
+                                    << term.exponents[0] << " y^" << term.exponents[1] << " z^"
+                                    << term.exponents[2]);
+    double v = term.value;
+    for (std::size_t k = 0; k < 6; ++k) v *= std::pow(trig[k], term.exponents[3 + k]);
+    E[static_cast<std::size_t>(slot)] += v;
+    magnitude[static_cast<std::size_t>(slot)] += std::abs(v);
+  }
+  bool vanishing = true;
+  for (std::size_t i = 0; i < 6; ++i) {
+    vanishing = vanishing && std::abs(E[i]) <= kConicVanishingRelative * magnitude[i];
+  }
+  if (vanishing) return classify_conic({0, 0, 0, 0, 0, 0});
+  return classify_conic(E);
 }
 
 LocusTable load_locus_table(const std::string& path, ActuationCase c) {

@@ -10,6 +10,7 @@
 /// case 1: det(A1) = det_basis * prod_i (-sin Dth_i3 / rho_i); case 2: det(A2) = det_basis.
 /// Lengths in metres, orientation by the standard Euler angles (1.1) or a rotation matrix.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,10 @@ struct LocusTable {
 /// "value": d}]}). @throws std::invalid_argument naming the file and the offending field.
 LocusTable load_locus_table(const std::string& path, ActuationCase c);
 
+struct Conic5a;
+class Type2Locus;
+Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q);
+
 class Type2Locus {
  public:
   /// Generated kernels for a mechanism of the equilateral family (Mechanism::family set).
@@ -69,6 +74,8 @@ class Type2Locus {
   XyzPolynomial at_orientation(const Eigen::Matrix3d& Q) const;
 
  private:
+  friend Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q);
+
   ActuationCase case_ = ActuationCase::case1;
   bool family_ = false;
   double b_ = 0.0, r_ = 0.0;
@@ -82,9 +89,15 @@ Type2Locus type2_locus_case2(const geometry::Mechanism& m);
 /// The conic of condition 5a (case 1) at one orientation, E1 x^2 + E2 y^2 + E3 xy + E4 x + E5 y
 /// + E6 = 0 (eqs. (4.16), (A.12)), and its classification (eq. (4.18) and the degenerate cases).
 struct Conic5a {
-  double E[6];  ///< E1..E6 of the generated conic kernel (coprime-integer normalisation)
+  /// E1..E6 as classified [SI: E1..E3 per m^2, E4, E5 per m, E6 times the unit of the source]:
+  /// conic_5a(m, Q) gives those of the generated conic kernel (coprime-integer normalisation,
+  /// content factor divided out); a derived table gives those of the collapsed det_basis, which
+  /// carry the content factor (for every geometry tried, a constant times cos theta cos psi).
+  /// A common factor changes neither the type nor delta_normalised, centre, semi_axes or axes.
+  double E[6];
   /// delta = E1 E2 - E3^2 / 4 (eq. (4.18)) of the coefficients normalised so that E1 = 1 (the
-  /// normalisation under which delta = 1 for the parallel platform), and unnormalised.
+  /// normalisation under which delta = 1 for the parallel platform; NaN if E1 = 0), and
+  /// unnormalised (scales as the square of the E_i).
   double delta_normalised = 0.0, delta = 0.0;
   /// det of the 3 x 3 symmetric matrix of the conic: 0 for degenerate conics.
   double discriminant3 = 0.0;
@@ -94,8 +107,47 @@ struct Conic5a {
   Eigen::Vector2d semi_axes = Eigen::Vector2d::Zero();  ///< ellipse/hyperbola [m]
   Eigen::Matrix2d axes = Eigen::Matrix2d::Identity();   ///< columns: unit axis directions
 };
-/// @throws std::invalid_argument if the mechanism is not of the family.
+
+/// Relative tolerance of the conic classification: a combination of degree n in the E_i (delta:
+/// n = 2, discriminant3: n = 3, E1 - E2 and E3 of the circle test: n = 1) counts as zero below
+/// this times (max |E_i|)^n.
+inline constexpr double kConicRelativeTolerance = 1e-12;
+
+/// The E1..E6 of (4.16) read off a case-1 locus polynomial at one orientation
+/// (Type2Locus::at_orientation of the family kernels or of a derived table); duplicate
+/// monomials are summed. @throws std::invalid_argument unless f is of degree <= 2 in (x, y) and
+/// free of z, naming the offending monomial.
+std::array<double, 6> conic_coefficients(const XyzPolynomial& f);
+
+/// Classification of the conic E1 x^2 + E2 y^2 + E3 xy + E4 x + E5 y + E6 = 0 of (4.16) for any
+/// mechanism: delta of (4.18) (sign: elliptic > 0, parabolic = 0, hyperbolic < 0, relative to
+/// kConicRelativeTolerance), discriminant3 for the degenerate cases, and for delta != 0 the
+/// centre (solution of the 2 x 2 linear system of the gradient), the principal axes
+/// (eigenvectors of [[E1, E3/2], [E3/2, E2]]) and the semi-axes sqrt(|f / lambda_i|), f the
+/// value at the centre. All E_i = 0: "whole plane". Lengths in metres when the E_i are SI.
+/// @param E E1..E6 in the order of (4.16).
+Conic5a classify_conic(const std::array<double, 6>& E);
+
+/// The 5a conic of a family mechanism at orientation Q: classify_conic() of the generated conic
+/// kernel (4.16)/(A.12) (content factor cos theta cos psi divided out, so it is defined at
+/// Q_zz = 0 too). @throws std::invalid_argument if the mechanism is not of the family.
 Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q);
+
+/// Relative size below which the coefficients of the conic collapsed from a derived table count
+/// as rounding noise: every |E_i| <= this times sum_k |term_k| of the table terms that add up to
+/// E_i at the orientation (the content factor vanishes, e.g. Q_zz = 0: every position is Type II
+/// singular).
+inline constexpr double kConicVanishingRelative = 1e-9;
+
+/// The 5a conic of any case-1 locus at orientation Q: for the family kernels, conic_5a(m, Q)
+/// of that member; for a derived table (any mechanism), classify_conic() of the coefficients of
+/// the collapsed polynomial at_orientation(Q), or "whole plane" (E_i and delta 0,
+/// delta_normalised NaN) where they vanish to rounding (kConicVanishingRelative).
+/// \note At Q_zz = 0 the family kernels still give the conic factor's type, a table gives
+/// "whole plane" (it cannot divide the content factor out at one orientation).
+/// @throws std::invalid_argument for a case-2 locus, or a table that is not quadratic in (x, y)
+/// and free of z.
+Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q);
 
 /// Condition 5a in joint space (eqs. (A.14)-(A.16)): the lines d_i of the base plane through
 /// P_i0 with directions (-sin theta_i1, cos theta_i1) are concurrent iff

@@ -7,6 +7,8 @@ add_library(pmloci_geometry_exact STATIC
   line_variety.cpp
   mechanism_singularity.cpp
   type2_predicate.cpp
+  surface_mesh.cpp
+  mesh_io.cpp
   detail/integer_linear_algebra.cpp
   detail/radical_number.cpp
   detail/rational_conversions.cpp)

@@ -8,3 +8,53 @@ target_compile_definitions(pmloci_cli_tests PRIVATE
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 add_dependencies(pmloci_cli_tests pmloci)
 gtest_discover_tests(pmloci_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+
+# Tests of `pmloci export`: files read back with CGAL (pmloci::geometry_exact), checked against
+# the implicit functions of pmloci::loci.
+add_executable(pmloci_export_cli_tests export_cli_test.cpp)
+target_link_libraries(pmloci_export_cli_tests PRIVATE
+  pmloci::geometry_exact pmloci::loci GTest::gtest_main pmloci_warnings)
+target_compile_definitions(pmloci_export_cli_tests PRIVATE
+  PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>"
+  PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
+add_dependencies(pmloci_export_cli_tests pmloci)
+gtest_discover_tests(pmloci_export_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+
+# pmloci analyze with its figures and report; compiles the report writer for its link checker.
+add_executable(pmloci_analyze_cli_tests analyze_cli_test.cpp ${PROJECT_SOURCE_DIR}/cli/report.cpp)
+target_link_libraries(pmloci_analyze_cli_tests PRIVATE
+  pmloci::geometry pmloci::loci nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
+target_compile_definitions(pmloci_analyze_cli_tests PRIVATE
+  PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>"
+  PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
+add_dependencies(pmloci_analyze_cli_tests pmloci)
+gtest_discover_tests(pmloci_analyze_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+add_executable(pmloci_workspace_cli_tests workspace_cli_test.cpp)
+target_link_libraries(pmloci_workspace_cli_tests PRIVATE pmloci::loci nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
+target_compile_definitions(pmloci_workspace_cli_tests PRIVATE PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>" PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
+add_dependencies(pmloci_workspace_cli_tests pmloci)
+gtest_discover_tests(pmloci_workspace_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+# pmloci sections: section points, conic type map, singularity-free region against pmloci::loci.
+add_executable(pmloci_sections_cli_tests sections_cli_test.cpp)
+target_link_libraries(pmloci_sections_cli_tests PRIVATE pmloci::loci nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
+target_compile_definitions(pmloci_sections_cli_tests PRIVATE PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>" PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
+add_dependencies(pmloci_sections_cli_tests pmloci)
+gtest_discover_tests(pmloci_sections_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+# pmloci stiffness: matrices, maps and model files against pmloci::stiffness.
+add_executable(pmloci_stiffness_cli_tests stiffness_cli_test.cpp)
+target_link_libraries(pmloci_stiffness_cli_tests PRIVATE pmloci::stiffness nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
+target_compile_definitions(pmloci_stiffness_cli_tests PRIVATE PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>" PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
+add_dependencies(pmloci_stiffness_cli_tests pmloci)
+gtest_discover_tests(pmloci_stiffness_cli_tests TEST_PREFIX "stiffness.cli." PROPERTIES LABELS "cli;stiffness")
+
+# The MPI sweep driver against the single-process sweep (built when MPI is found).
+if(TARGET pmloci_mpi)
+  add_test(NAME cli.mpi_sweep_matches_single_process
+           COMMAND ${CMAKE_COMMAND}
+                   -DPMLOCI=$<TARGET_FILE:pmloci> -DPMLOCI_MPI=$<TARGET_FILE:pmloci_mpi>
+                   -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DMECH=${PMLOCI_DATA_DIR}/mechanisms/optimum_1_constant_orientation_table_3_2.json
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.cmake)
+  set_tests_properties(cli.mpi_sweep_matches_single_process PROPERTIES LABELS "cli;mpi" TIMEOUT 600)
+endif()

@@ -552,7 +552,9 @@ TEST(CliAnalyze, WritesAnalysisJson) {
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   const fs::path file = out / "analysis.json";
   ASSERT_TRUE(fs::exists(file)) << describe(r);
-  EXPECT_EQ(entries(out), std::vector<std::string>{"analysis.json"});
+  const std::vector<std::string> names = entries(out);
+  EXPECT_NE(std::find(names.begin(), names.end(), "analysis.json"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "index.html"), names.end());
   const json j = json::parse(read_text(file));
   EXPECT_EQ(j["inputs"]["pmloci_version"], "0.1.0");
   EXPECT_EQ(j["inputs"]["mechanism_path"], kPrototype);

@@ -5,7 +5,8 @@ add_executable(pmloci_geometry_exact_tests
   exact_pose_test.cpp
   line_variety_test.cpp
   mechanism_singularity_test.cpp
-  type2_predicate_test.cpp)
+  type2_predicate_test.cpp
+  surface_mesh_test.cpp)
 target_link_libraries(pmloci_geometry_exact_tests PRIVATE
   pmloci::geometry_exact GTest::gmock GTest::gtest_main pmloci_warnings)
 target_compile_definitions(pmloci_geometry_exact_tests PRIVATE

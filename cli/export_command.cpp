@@ -1,0 +1,224 @@
+/// \file export_command.cpp
+/// `pmloci export MECH.json --what locus1|locus2|workspace [--orientation phi,theta,psi]
+/// [--box xmin,xmax,ymin,ymax,zmin,zmax] [--clip workspace|box|both] [--tolerance T]
+/// --format stl|stl-ascii|obj|ply|ply-binary|off --out FILE`: a CAD mesh of a Type II locus
+/// surface (thesis, sections 4.2.8 and 4.3.5) or of the leg-length workspace boundary at a fixed
+/// orientation, by the CGAL mesher of geometry/exact/surface_mesh.hpp on the implicit functions of
+/// loci/locus_surfaces.hpp. Coordinates in the length unit (default: the mechanism file's).
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "geometry/exact/mesh_io.hpp"
+#include "geometry/exact/surface_mesh.hpp"
+#include "loci/locus_surfaces.hpp"
+#include "loci/shell_workspace.hpp"
+
+namespace pmloci::cli {
+
+namespace {
+
+namespace ex = geometry::exact;
+
+struct ExportOptions {
+  std::string mechanism;
+  std::string what;
+  std::string orientation = "10,30,30";
+  std::string box;
+  std::string clip;
+  std::string tolerance;
+  std::string facet_angle = "25";
+  std::string facet_size;
+  std::string format;
+  std::string out;
+  CommonOptions common;
+};
+
+/// Default tolerance: 0.5 mm.
+constexpr double kDefaultTolerance = 0.5e-3;
+/// The meshing box exceeds the region's box by this fraction of its diagonal on every side.
+constexpr double kBoundsMargin = 0.02;
+
+std::string fixed(double v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
+}
+
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
+}
+
+void run(const ExportOptions& o) {
+  // Every option is checked before any computation, so bad input never leaves a file.
+  if (o.what != "locus1" && o.what != "locus2" && o.what != "workspace") {
+    throw usage_error("--what: expected locus1, locus2 or workspace; got \"" + o.what + "\"");
+  }
+  ex::MeshFormat format{};
+  try {
+    format = ex::parse_mesh_format(o.format);
+  } catch (const std::invalid_argument&) {
+    throw usage_error("--format: expected stl, stl-ascii, obj, ply, ply-binary or off; got \"" +
+                      o.format + "\"");
+  }
+  const Context context = make_context(o.mechanism, o.common);
+  check_output_path(o.out, "--out");
+  const std::string len = length_name(context.units);
+  const OrientationInput orientation = parse_orientation(o.orientation, "--orientation", context);
+  const Eigen::Matrix3d Q = rotation_from_angles(orientation.angles, context.euler);
+  ex::SurfaceMeshOptions mo;
+  mo.tolerance = o.tolerance.empty()
+                     ? kDefaultTolerance
+                     : in_length(parse_number(o.tolerance, "--tolerance", "a length > 0 in " + len),
+                                 context.units);
+  if (!(mo.tolerance > 0.0)) {
+    throw usage_error("--tolerance: expected a length > 0 in " + len + "; got \"" + o.tolerance +
+                      "\"");
+  }
+  mo.facet_angle_deg = parse_number(o.facet_angle, "--facet-angle", "an angle in (0, 30] deg");
+  if (!(mo.facet_angle_deg > 0.0 && mo.facet_angle_deg <= 30.0)) {
+    throw usage_error("--facet-angle: expected an angle in (0, 30] deg; got \"" + o.facet_angle +
+                      "\"");
+  }
+  if (!o.facet_size.empty()) {
+    mo.facet_size = in_length(
+        parse_number(o.facet_size, "--facet-size", "a length > 0 in " + len), context.units);
+    if (!(mo.facet_size > 0.0)) {
+      throw usage_error("--facet-size: expected a length > 0 in " + len + "; got \"" +
+                        o.facet_size + "\"");
+    }
+  }
+  const bool has_box = !o.box.empty();
+  loci::AxisBox user_box;
+  if (has_box) {
+    const std::vector<double> b =
+        parse_number_list(o.box, 6, "--box", "xmin,xmax,ymin,ymax,zmin,zmax in " + len);
+    for (int k = 0; k < 3; ++k) {
+      user_box.min[k] = in_length(b[static_cast<std::size_t>(2 * k)], context.units);
+      user_box.max[k] = in_length(b[static_cast<std::size_t>(2 * k + 1)], context.units);
+      if (!(user_box.min[k] < user_box.max[k])) {
+        throw usage_error("--box: expected xmin < xmax, ymin < ymax, zmin < zmax in " + len +
+                          "; got \"" + o.box + "\"");
+      }
+    }
+  }
+  std::string clip = o.clip.empty() ? (has_box ? "both" : "workspace") : o.clip;
+  if (clip != "workspace" && clip != "box" && clip != "both") {
+    throw usage_error("--clip: expected workspace, box or both; got \"" + o.clip + "\"");
+  }
+  if ((clip == "box" || clip == "both") && !has_box) {
+    throw usage_error("--clip " + clip + ": needs --box xmin,xmax,ymin,ymax,zmin,zmax");
+  }
+  if (o.what == "workspace" && clip == "box") {
+    throw usage_error("--clip box: the workspace is always clipped to itself; use both or "
+                      "workspace");
+  }
+
+  const std::vector<loci::LegShell> shells = loci::leg_shells(context.mechanism, Q);
+  const bool use_workspace = clip != "box";
+  const bool use_box = clip != "workspace";
+  loci::AxisBox region_box = use_workspace ? loci::shell_workspace_bounds(shells) : user_box;
+  if (use_workspace && use_box) region_box = loci::intersect_boxes(region_box, user_box);
+  bool empty_region = false;
+  for (int k = 0; k < 3; ++k) empty_region = empty_region || !(region_box.min[k] < region_box.max[k]);
+  ex::SurfaceMeshResult result;
+  if (!empty_region) {
+    const double margin = kBoundsMargin * (region_box.max - region_box.min).norm();
+    ex::MeshBounds bounds{region_box.min - Eigen::Vector3d::Constant(margin),
+                          region_box.max + Eigen::Vector3d::Constant(margin)};
+    std::vector<loci::ImplicitFunction> parts;
+    if (use_workspace) parts.push_back(loci::shell_workspace_function(shells));
+    if (use_box) parts.push_back(loci::box_function(user_box));
+    const loci::ImplicitFunction region = loci::intersection_function(parts);
+    if (o.what == "workspace") {
+      result = ex::mesh_region_boundary(region.value, region.gradient, bounds, mo);
+    } else {
+      const loci::ActuationCase c =
+          o.what == "locus1" ? loci::ActuationCase::case1 : loci::ActuationCase::case2;
+      if (c == loci::ActuationCase::case1 && std::abs(Q(2, 2)) < 1e-12) {
+        throw runtime_failure(
+            "--what locus1: at this orientation the platform plane is vertical (cos theta cos "
+            "psi = 0), where det(A1) vanishes identically: the whole region is Type II "
+            "singular and there is no surface to mesh");
+      }
+      const loci::ImplicitFunction S =
+          loci::Type2Surface(context.mechanism, c, Q).function();
+      result = ex::mesh_zero_set(S.value, S.gradient, region.value, region.gradient, bounds, mo);
+    }
+  }
+  const double scale = 1.0 / geometry::metres_per(context.units.length);
+  const std::array<double, 3>& a = orientation.given;
+  const std::string what_text =
+      o.what == "workspace"
+          ? "leg-length workspace boundary (3.3)"
+          : o.what == "locus1" ? "Type II locus, case 1 (theta_i2, theta_i3 actuated)"
+                               : "Type II locus, case 2 (theta_i1, dtheta_i3 actuated)";
+  // Unit and tolerance first: the 80-byte header of a binary STL keeps only the beginning.
+  std::vector<std::string> comments = {
+      "units: " + len,
+      "tolerance: " + fixed(mo.tolerance * scale) + " " + len,
+      "pmloci " PMLOCI_VERSION " export: " + what_text,
+      "mechanism: " + one_line(context.mechanism.name),
+      "orientation (phi, theta, psi) = (" + fixed(a[0]) + ", " + fixed(a[1]) + ", " +
+          fixed(a[2]) + ") " + angle_name(context.units) + ", " + euler_name(context.euler) +
+          " Euler angles",
+      "clip: " + clip + (has_box ? " (box " + one_line(o.box) + " " + len + ")" : "")};
+  write_file_atomically(o.out, ex::write_mesh(result.mesh, format, scale, comments));
+  const ex::MeshQuality& q = result.quality;
+  std::cout << "pmloci export: wrote " << o.out << " (" << ex::to_string(format) << ", " << len
+            << "): " << q.vertices << " vertices, " << q.triangles << " triangles, "
+            << q.components << " components, " << (q.closed ? "closed" : "open") << " ("
+            << q.border_edges << " border edges), " << (q.oriented ? "oriented" : "NOT oriented")
+            << ", " << q.non_manifold_vertices << " non-manifold vertices, "
+            << q.degenerate_faces << " degenerate faces; min angle " << fixed(q.min_angle_deg)
+            << " deg (off the border " << fixed(q.min_interior_angle_deg)
+            << " deg), max aspect ratio " << fixed(q.max_aspect_ratio)
+            << "; tolerance " << fixed(mo.tolerance * scale) << " " << len
+            << ", max vertex distance " << fixed(q.max_vertex_distance * scale) << " " << len
+            << ", max centroid distance " << fixed(q.max_centroid_distance * scale) << " " << len
+            << "\n";
+  if (q.triangles == 0) {
+    std::cout << "pmloci export: the surface does not meet the region (empty mesh)\n";
+  }
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app) {
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "export",
+      "CAD mesh (STL, OBJ, PLY, OFF) of a Type II locus surface (sections 4.2.8, 4.3.5) or of "
+      "the leg-length workspace boundary at a fixed orientation, clipped to the workspace or "
+      "to a box; CGAL Mesh_3 with the stated tolerance, checked manifold and oriented");
+  sub->add_option("mechanism", o->mechanism, "Mechanism file (JSON)")->required();
+  sub->add_option("--what", o->what,
+                  "locus1 (case 1: theta2, theta3 actuated), locus2 (case 2: theta1, "
+                  "delta_theta3) or workspace")
+      ->required();
+  sub->add_option("--orientation", o->orientation,
+                  "phi,theta,psi in the angle unit (default 10,30,30 in deg)");
+  sub->add_option("--box", o->box, "xmin,xmax,ymin,ymax,zmin,zmax in the length unit");
+  sub->add_option("--clip", o->clip,
+                  "workspace, box or both (default: workspace; both when --box is given)");
+  sub->add_option("--tolerance", o->tolerance,
+                  "Mesh tolerance in the length unit (Mesh_3 facet_distance; default 0.5 mm)");
+  sub->add_option("--facet-angle", o->facet_angle, "Lower bound of facet angles, deg (default 25)");
+  sub->add_option("--facet-size", o->facet_size,
+                  "Upper bound of facet size in the length unit (default: box diagonal / 25)");
+  sub->add_option("--format", o->format, "stl (binary), stl-ascii, obj, ply, ply-binary or off")
+      ->required();
+  sub->add_option("--out", o->out, "Output file")->required();
+  add_model_options(*sub, o->common);
+  sub->callback([o] { run(*o); });
+}
+
+}  // namespace pmloci::cli

@@ -1,0 +1,131 @@
+#pragma once
+/// \file constraints.hpp
+/// The constraints of the thesis's section 3.3 at one pose, each evaluated and reported
+/// separately with a signed margin (> 0 satisfied, < 0 violated, NaN not evaluated):
+///   leg_length        (3.3)  r_in,i <= M_i <= l_i5 + l_i1 - xi_i2, with
+///                            r_in,i = max(l_i5 - l_i2 + xi_i1, |l_i5 - l_i1|) (the folded limit
+///                            of (2.8), below which the IK fails; equal for Table 3.1)   [m]
+///   cone              (3.4)  angle(j_i, n_i) <= beta_i, j_i = -Q j'_i (axes (3.6) as corrected
+///                            in ERRATA), n_i = (P_i5 - P_i1) / l_i5 (3.5), beta_i the
+///                            half-angle                                                  [rad]
+///   interference      (3.7)  distance(P_i2P_i3, P_j1P_j5) >= D and
+///                            distance(P_i3P_i5, P_j1P_j5) >= D, i != j (segment-segment
+///                            distance of the cylinder axes; D = link_diameter)           [m]
+///   z_floor           (3.8)  z > 0                                                       [m]
+///   rotation_sign     (3.10) phi > 0 (standard Euler angle phi of (1.1))                 [rad]
+///   singular_cylinder (3.11) x^2 + y^2 < R^2, R^2 = b^2 + r^2 - 2 b r cos phi (3.9)      [m]
+///   det_j_sign        (3.19)/(4.25) det J has the sign of a reference pose (ERRATA); margin
+///                            = reference_sign * det J, det J = det(A) / det(B) with the A, B of
+///                            geometry/jacobians.hpp (equal to det of (2.29))
+///                                                                         [(rad/m)^3 for case 1]
+/// The cone violation is decided as j_i . n_i < cos(beta_i) (no acos), the margin is
+/// beta_i - acos(j_i . n_i).
+/// (3.10)-(3.11) are the thesis's singularity conditions for a platform parallel to the base
+/// (section 3.3.2); they are applied as printed at any orientation, as in step S6 of 3.3.3.2.
+/// The cone and interference constraints of a leg that cannot reach the pose (leg_length
+/// violated) are not evaluated for that leg (its joint points do not exist). A leg whose P_i5 is
+/// exactly above P_i0 (theta_i1 undefined, (4.24)) is neglected as in section 3.3.2: its cone and
+/// interference constraints are not evaluated either.
+
+#include <array>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "geometry/mechanism.hpp"
+#include "geometry/pose.hpp"
+
+namespace pmloci::loci {
+
+/// The constraints of section 3.3, in the order in which satisfies_constraints() tests them.
+enum class ConstraintKind : int {
+  leg_length = 0,     ///< (3.3)
+  cone = 1,           ///< (3.4)
+  interference = 2,   ///< (3.7)
+  z_floor = 3,        ///< (3.8)
+  rotation_sign = 4,  ///< (3.10)
+  singular_cylinder = 5,  ///< (3.11)
+  det_j_sign = 6,     ///< (3.19)/(4.25), same sign as at a reference pose
+  none = 7,           ///< no constraint (e.g. a ray that reached its search limit)
+};
+/// Number of real constraint kinds (none excluded).
+inline constexpr int kConstraintKinds = 7;
+
+/// "leg_length", "cone", "interference", "z_floor", "rotation_sign", "singular_cylinder",
+/// "det_j_sign", "none".
+const char* to_string(ConstraintKind kind);
+/// Parses a name of to_string() (also the equation numbers "3.3", "3.4", "3.7", "3.8", "3.10",
+/// "3.11", "3.19"). @throws std::invalid_argument listing the accepted names.
+ConstraintKind parse_constraint_kind(const std::string& name);
+
+/// Which constraints are on, and their parameters.
+struct ConstraintSet {
+  std::array<bool, kConstraintKinds> on{true, true, true, true, false, false, false};
+  /// Sign (+1 or -1) det J must have when det_j_sign is on.
+  double det_j_reference_sign = 1.0;
+  /// b and r of R in (3.9) [m]; 0 = from the mechanism (its equilateral family, else the mean
+  /// |b_i| and the mean horizontal |p_i0|).
+  double cylinder_b = 0.0, cylinder_r = 0.0;
+
+  bool enabled(ConstraintKind k) const { return k != ConstraintKind::none && on[static_cast<int>(k)]; }
+  ConstraintSet& set(ConstraintKind k, bool value) {
+    on[static_cast<int>(k)] = value;
+    return *this;
+  }
+  /// (3.3), (3.4), (3.7), (3.8): the mechanical constraints of step S3 of 3.3.3.2.
+  static ConstraintSet mechanical();
+  /// (3.3) alone: the region of loci::shell_volume().
+  static ConstraintSet leg_length_only();
+  /// (3.3), (3.4), (3.7), (3.8), (3.10), (3.11): step S6 of 3.3.3.2 (V1).
+  static ConstraintSet constant_orientation();
+  /// (3.3), (3.4), (3.7), (3.8) and det J sign: step S4 of 3.4.3.1 (V2), (3.18) not applied
+  /// (ERRATA).
+  static ConstraintSet coupled(double reference_sign);
+};
+
+/// Every constraint at one pose.
+struct ConstraintReport {
+  /// Signed margin of each constraint (see the file comment for units); NaN if not evaluated
+  /// (off, or undefined at this pose).
+  std::array<double, kConstraintKinds> margin;
+  /// Where the smallest margin occurs: leg index (0-based) for leg_length and cone; i * n + j
+  /// for interference (segment of leg i against P_j1P_j5 of leg j, n legs); -1 otherwise.
+  std::array<int, kConstraintKinds> where;
+  /// Bit k set iff constraint k is violated.
+  unsigned violated_mask = 0;
+  /// det J at the pose (NaN unless det_j_sign was evaluated).
+  double det_j = 0.0;
+
+  bool ok() const { return violated_mask == 0; }
+  bool violated(ConstraintKind k) const {
+    return (violated_mask >> static_cast<int>(k)) & 1u;
+  }
+  /// Number of violated constraints.
+  int violated_count() const;
+};
+
+/// Evaluates every enabled constraint at `pose` (full report). Source: eqs. (3.2)-(3.11),
+/// (3.19). det_j_sign needs 6 actuated joints. @throws std::invalid_argument if det_j_sign is on
+/// and the mechanism does not have 6 actuated joints.
+ConstraintReport evaluate_constraints(const geometry::Mechanism& m, const geometry::Pose& pose,
+                                      const ConstraintSet& set);
+
+/// Fast membership test: true iff no enabled constraint is violated. Stops at the first violated
+/// constraint, tested in the order z_floor, rotation_sign, singular_cylinder, leg_length, cone,
+/// interference, det_j_sign; its kind is stored in *first (ConstraintKind::none if satisfied).
+/// Decides exactly as evaluate_constraints(...).ok().
+bool satisfies_constraints(const geometry::Mechanism& m, const geometry::Pose& pose,
+                           const ConstraintSet& set, ConstraintKind* first = nullptr);
+
+/// R of (3.9) [m] for the set's b, r at rotation angle phi [rad].
+double singular_cylinder_radius(const geometry::Mechanism& m, const ConstraintSet& set, double phi);
+
+/// Sign (+1, -1, or 0 if unreachable or singular) of det J at `pose` (eq. (2.29)).
+double det_j_sign(const geometry::Mechanism& m, const geometry::Pose& pose);
+
+/// Minimum distance [m] between the segments [a0, a1] and [b0, b1] (closest points of two
+/// segments, clamped parameters; degenerate segments allowed). The distance of (3.7).
+double segment_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
+                        const Eigen::Vector3d& b0, const Eigen::Vector3d& b1);
+
+}  // namespace pmloci::loci

@@ -1,0 +1,88 @@
+// Cost of the CAD meshes of `pmloci export` (geometry/exact/surface_mesh.hpp on the implicit
+// functions of loci/locus_surfaces.hpp): one Type II locus surface of each actuation case at
+// 0.5 mm tolerance clipped to the prototype's workspace (data/mechanisms/prototype_table_3_1.json,
+// Table 3.1) at (phi, theta, psi) = (10, 30, 30) deg, and the workspace boundary itself.
+// Counters: triangles, vertices, min angle [deg], max vertex distance [mm].
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+#include "geometry/exact/surface_mesh.hpp"
+#include "geometry/mechanism_io.hpp"
+#include "geometry/orientation.hpp"
+#include "loci/locus_surfaces.hpp"
+#include "loci/shell_workspace.hpp"
+
+namespace {
+
+using namespace pmloci;
+
+const geometry::Mechanism& prototype() {
+  static const geometry::Mechanism m = geometry::load_mechanism(
+      std::string(PMLOCI_DATA_DIR) + "/mechanisms/prototype_table_3_1.json");
+  return m;
+}
+
+Eigen::Matrix3d orientation() {
+  const double deg = M_PI / 180.0;
+  return geometry::rotation_from_euler({10 * deg, 30 * deg, 30 * deg});
+}
+
+geometry::exact::MeshBounds bounds(const std::vector<loci::LegShell>& shells) {
+  const loci::AxisBox b = loci::shell_workspace_bounds(shells);
+  const double margin = 0.02 * (b.max - b.min).norm();
+  return {b.min - Eigen::Vector3d::Constant(margin), b.max + Eigen::Vector3d::Constant(margin)};
+}
+
+void report(benchmark::State& state, const geometry::exact::SurfaceMeshResult& r) {
+  state.counters["triangles"] = static_cast<double>(r.quality.triangles);
+  state.counters["vertices"] = static_cast<double>(r.quality.vertices);
+  state.counters["min_angle_deg"] = r.quality.min_angle_deg;
+  state.counters["max_vertex_dist_mm"] = 1e3 * r.quality.max_vertex_distance;
+  state.counters["max_centroid_dist_mm"] = 1e3 * r.quality.max_centroid_distance;
+  state.counters["closed"] = r.quality.closed;
+  state.counters["oriented"] = r.quality.oriented;
+  state.counters["components"] = static_cast<double>(r.quality.components);
+  state.counters["border_edges"] = static_cast<double>(r.quality.border_edges);
+  state.counters["non_manifold"] = static_cast<double>(r.quality.non_manifold_vertices);
+  state.counters["unprojected"] = static_cast<double>(r.repairs.unprojected_vertices);
+  state.counters["curve_projected"] = static_cast<double>(r.repairs.curve_projected);
+  state.counters["max_aspect"] = r.quality.max_aspect_ratio;
+}
+
+void BM_MeshLocus(benchmark::State& state) {
+  const auto c = state.range(0) == 1 ? loci::ActuationCase::case1 : loci::ActuationCase::case2;
+  const auto shells = loci::leg_shells(prototype(), orientation());
+  const loci::ImplicitFunction w = loci::shell_workspace_function(shells);
+  const loci::ImplicitFunction s = loci::Type2Surface(prototype(), c, orientation()).function();
+  geometry::exact::SurfaceMeshOptions o;
+  o.tolerance = 0.5e-3;
+  geometry::exact::SurfaceMeshResult r;
+  for (auto _ : state) {
+    r = geometry::exact::mesh_zero_set(s.value, s.gradient, w.value, w.gradient, bounds(shells),
+                                       o);
+    benchmark::DoNotOptimize(r.mesh.triangles.data());
+  }
+  report(state, r);
+}
+BENCHMARK(BM_MeshLocus)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_MeshWorkspace(benchmark::State& state) {
+  const auto shells = loci::leg_shells(prototype(), orientation());
+  const loci::ImplicitFunction w = loci::shell_workspace_function(shells);
+  geometry::exact::SurfaceMeshOptions o;
+  o.tolerance = 0.5e-3;
+  geometry::exact::SurfaceMeshResult r;
+  for (auto _ : state) {
+    r = geometry::exact::mesh_region_boundary(w.value, w.gradient, bounds(shells), o);
+    benchmark::DoNotOptimize(r.mesh.triangles.data());
+  }
+  report(state, r);
+  state.counters["volume_m3"] = r.quality.volume;
+}
+BENCHMARK(BM_MeshWorkspace)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,257 @@
+// Tests of `pmloci analyze` with its figures, equations and report (cli/analyze_command.cpp,
+// cli/report.hpp): run the executable on the prototype, check every output and every link; the
+// library is the oracle for the numbers.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/report.hpp"
+#include "geometry/mechanism_io.hpp"
+#include "geometry/orientation.hpp"
+#include "loci/type2_locus.hpp"
+#include "tests/plotting/figure_checks.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+namespace pt = pmloci::plotting::test;
+
+const std::string kPrototype = PMLOCI_DATA_DIR "/mechanisms/prototype_table_3_1.json";
+constexpr double kDeg = M_PI / 180.0;
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string name = (fs::temp_directory_path() / "pmloci_analyze_test_XXXXXX").string();
+    std::vector<char> buffer(name.begin(), name.end());
+    buffer.push_back('\0');
+    if (::mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = buffer.data();
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+CliRun run_cli(const std::vector<std::string>& args, const TempDir& capture) {
+  std::string command = quote(PMLOCI_CLI_PATH);
+  for (const std::string& a : args) command += " " + quote(a);
+  const fs::path out = capture / "stdout.txt", err = capture / "stderr.txt";
+  command += " >" + quote(out.string()) + " 2>" + quote(err.string());
+  const int status = std::system(command.c_str());
+  CliRun r;
+  r.exit_code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+  r.out = pt::read_file(out.string());
+  r.err = pt::read_file(err.string());
+  return r;
+}
+
+std::string describe(const CliRun& r) {
+  return "exit " + std::to_string(r.exit_code) + "\nstdout:\n" + r.out.substr(0, 3000) +
+         "\nstderr:\n" + r.err;
+}
+
+/// The prototype's output, computed once for the whole suite (one run takes a few seconds).
+class AnalyzeOutput : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    run_ = new CliRun(run_cli({"analyze", "--out", (*dir_ / "out").string()}, *dir_));
+  }
+  static void TearDownTestSuite() {
+    delete run_;
+    delete dir_;
+  }
+  static fs::path out() { return *dir_ / "out"; }
+  static TempDir* dir_;
+  static CliRun* run_;
+};
+TempDir* AnalyzeOutput::dir_ = nullptr;
+CliRun* AnalyzeOutput::run_ = nullptr;
+
+TEST_F(AnalyzeOutput, ExitsZeroAndKeepsTheTable) {
+  ASSERT_EQ(run_->exit_code, 0) << describe(*run_);
+  EXPECT_NE(run_->out.find("x[mm]"), std::string::npos);
+  EXPECT_NE(run_->out.find("24 poses"), std::string::npos);
+  EXPECT_NE(run_->out.find("report: "), std::string::npos);
+  // Nothing but DIR and the captured streams next to it: the staging directory is gone.
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir_->path())) names.insert(e.path().filename());
+  EXPECT_EQ(names, (std::set<std::string>{"out", "stdout.txt", "stderr.txt"}));
+}
+
+// Oracle: the files on disk. Every figure listed in analysis.json has its SVG (well formed,
+// with axis labels in mm or deg and drawn paths), PNG (not blank), script and data.
+TEST_F(AnalyzeOutput, EveryFigureIsComplete) {
+  ASSERT_EQ(run_->exit_code, 0) << describe(*run_);
+  const json j = json::parse(pt::read_file((out() / "analysis.json").string()));
+  const std::set<std::string> expected = {"sections",  "surface3d_case1", "surface3d_case2",
+                                          "conic_map", "top_view",        "dexterity",
+                                          "workspace_volume"};
+  std::set<std::string> keys;
+  for (const auto& [key, files] : j["figures"].items()) {
+    keys.insert(key);
+    for (const char* kind : {"svg", "png", "script", "data"}) {
+      EXPECT_TRUE(fs::is_regular_file(out() / files[kind].get<std::string>())) << key << " " << kind;
+    }
+    const std::string svg = pt::read_file((out() / files["svg"].get<std::string>()).string());
+    EXPECT_EQ(pt::xml_nesting_error(svg), "") << key;
+    EXPECT_TRUE(svg.find("[mm]") != std::string::npos || svg.find("[deg]") != std::string::npos)
+        << key;
+    EXPECT_GE(pt::count_of(svg, "<path"), 3u) << key;
+    const pt::PngInfo png = pt::png_info((out() / files["png"].get<std::string>()).string());
+    EXPECT_TRUE(png.is_png) << key;
+    EXPECT_GE(png.width, 640u) << key;
+    EXPECT_GE(png.height, 500u) << key;
+    EXPECT_GT(png.bytes, 10000u) << key << " looks blank";
+  }
+  EXPECT_EQ(keys, expected);
+  // The sections figure: three panels, with both loci in its legend.
+  const std::string sections = pt::read_file((out() / "sections.svg").string());
+  EXPECT_EQ(pt::count_of(sections, "x [mm]"), 3u);
+  EXPECT_NE(sections.find("case 1"), std::string::npos);
+  EXPECT_NE(sections.find("case 2"), std::string::npos);
+  EXPECT_EQ(pt::png_info((out() / "sections.png").string()).width, 1260u);
+}
+
+// Oracle: the report's own links and the directory listing: every href/src resolves inside
+// DIR, and every output file is linked.
+TEST_F(AnalyzeOutput, ReportLinksEverything) {
+  ASSERT_EQ(run_->exit_code, 0) << describe(*run_);
+  const std::string index = (out() / "index.html").string();
+  ASSERT_TRUE(fs::is_regular_file(index));
+  EXPECT_EQ(pmloci::cli::broken_links(index), std::vector<std::string>{});
+  const std::string html = pt::read_file(index);
+  EXPECT_EQ(pt::xml_nesting_error(html.substr(html.find("<html"))), "");
+  std::set<std::string> linked;
+  for (const std::string& l : pmloci::cli::html_links(html)) linked.insert(l);
+  for (const auto& e : fs::directory_iterator(out())) {
+    const std::string name = e.path().filename().string();
+    if (name == "index.html") continue;
+    EXPECT_EQ(linked.count(name), 1u) << name << " is not linked from index.html";
+  }
+  EXPECT_NE(html.find("pmloci 0.1.0"), std::string::npos);
+  EXPECT_NE(html.find(kPrototype), std::string::npos);
+  EXPECT_NE(html.find("(10, 10, 10) deg (default"), std::string::npos);
+}
+
+// Oracle: the generated family kernel. The prototype's vectors are the equilateral family with
+// r = 280 mm, b = 120 sqrt(3) mm to the file's 3 decimals; the conic derived exactly from the
+// file by analyze must match loci::conic_5a of that family member (to the decimals' 1e-5).
+TEST_F(AnalyzeOutput, EquationsAndConicMatchTheFamilyKernel) {
+  ASSERT_EQ(run_->exit_code, 0) << describe(*run_);
+  const json j = json::parse(pt::read_file((out() / "analysis.json").string()));
+  EXPECT_EQ(j["poses"].size(), 24u);
+  const std::string tex = pt::read_file((out() / "prototype_table_3_1_type2.tex").string());
+  EXPECT_NE(tex.find("\\det_{1}"), std::string::npos);
+  EXPECT_NE(tex.find("\\det_{2}"), std::string::npos);
+  const std::string hpp = pt::read_file((out() / "prototype_table_3_1_type2.gen.hpp").string());
+  EXPECT_NE(hpp.find("template <class Scalar>"), std::string::npos);
+  pmloci::geometry::Mechanism m = pmloci::geometry::load_mechanism(kPrototype);
+  m.family = pmloci::geometry::EquilateralFamily{0.280, 0.120 * std::sqrt(3.0), 0, 45 * kDeg};
+  const Eigen::Matrix3d Q = pmloci::geometry::rotation_from_euler({10 * kDeg, 10 * kDeg, 10 * kDeg});
+  const pmloci::loci::Conic5a k = pmloci::loci::conic_5a(m, Q);
+  const json& conic = j["type2_loci"]["conic_5a"];
+  EXPECT_NEAR(conic["delta_normalised"].get<double>(), k.delta_normalised,
+              1e-4 * std::abs(k.delta_normalised));
+  EXPECT_EQ(conic["kind"], k.delta > 0 ? "elliptic" : "hyperbolic");
+  // The top view's pose is on the case-1 locus: the traces meet (condition 5a).
+  EXPECT_TRUE(j["type2_loci"]["top_view"]["concurrent"].get<bool>());
+  EXPECT_LT(j["type2_loci"]["top_view"]["max_trace_distance"].get<double>(), 1e-3);  // mm
+  // Every reachable pose of the list is classified exactly; the generic ones are regular.
+  int classified = 0;
+  for (const json& p : j["poses"]) {
+    if (!p["reachable"].get<bool>()) continue;
+    ASSERT_TRUE(p.contains("exact_classification"));
+    EXPECT_EQ(p["exact_classification"]["rank"].get<int>(), 6);
+    ++classified;
+  }
+  EXPECT_EQ(classified, j["summary"]["reachable"].get<int>());
+}
+
+TEST(AnalyzeCli, BadOrientationLeavesNothing) {
+  TempDir dir;
+  const fs::path out = dir / "out";
+  for (const std::string bad : {"1,2", "a,b,c", "10,nan,0"}) {
+    const CliRun r = run_cli({"analyze", "--out", out.string(), "--orientation", bad}, dir);
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.err.find("--orientation"), std::string::npos) << describe(r);
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    EXPECT_FALSE(fs::exists(out));
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir.path())) names.insert(e.path().filename());
+    EXPECT_EQ(names, (std::set<std::string>{"stdout.txt", "stderr.txt"})) << bad;
+  }
+}
+
+TEST(AnalyzeCli, NoFiguresWritesAnalysisOnly) {
+  TempDir dir;
+  const CliRun r = run_cli({"analyze", "--out", (dir / "o").string(), "--no-figures"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir / "o")) names.push_back(e.path().filename());
+  EXPECT_EQ(names, std::vector<std::string>{"analysis.json"});
+}
+
+// Oracle: hand-written pages. The report escapes its text, links figures and files relative to
+// DIR, and the link checker finds missing files, absolute paths and URLs.
+TEST(Report, HtmlAndLinkChecker) {
+  TempDir dir;
+  pmloci::cli::Report report("a <title> & more", "9.9");
+  report.add_input("file", "x\"y");
+  report.add_section("S1", "text");
+  report.add_figure("fig", "f.svg", "f.png", "f.gp", "f.dat");
+  report.add_file("data.json", "numbers");
+  const std::string html = report.html();
+  EXPECT_NE(html.find("a &lt;title&gt; &amp; more"), std::string::npos);
+  EXPECT_NE(html.find("x&quot;y"), std::string::npos);
+  EXPECT_EQ(pt::xml_nesting_error(html.substr(html.find("<html"))), "");
+  EXPECT_EQ(report.linked_paths(),
+            (std::vector<std::string>{"f.svg", "f.png", "f.gp", "f.dat", "data.json"}));
+  const std::vector<std::string> links = pmloci::cli::html_links(html);
+  for (const std::string& p : report.linked_paths()) {
+    EXPECT_NE(std::find(links.begin(), links.end(), p), links.end()) << p;
+  }
+  std::ofstream(dir / "index.html") << html;
+  for (const char* f : {"f.svg", "f.png", "f.gp", "f.dat"}) std::ofstream(dir / f) << "x";
+  EXPECT_EQ(pmloci::cli::broken_links((dir / "index.html").string()),
+            std::vector<std::string>{"data.json"});
+  std::ofstream(dir / "data.json") << "{}";
+  EXPECT_EQ(pmloci::cli::broken_links((dir / "index.html").string()), std::vector<std::string>{});
+  std::ofstream(dir / "bad.html") << "<a href=\"http://example.org/x\">x</a><img src=\"/etc/hostname\">"
+                                     "<a href=\"#top\">t</a><a href=\"../index.html\">up</a>";
+  EXPECT_EQ(pmloci::cli::broken_links((dir / "bad.html").string()),
+            (std::vector<std::string>{"http://example.org/x", "../index.html", "/etc/hostname"}));
+}
+
+}  // namespace

@@ -1,0 +1,280 @@
+// Tests of `pmloci export`: every test runs the executable, reads the written file back with
+// CGAL's readers (geometry/exact/mesh_io.hpp read_mesh) and checks it against the library's
+// implicit functions (loci/locus_surfaces.hpp, in metres) and the workspace volume of
+// loci/shell_workspace.hpp (Gauss-Kronrod, an independent computation).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "geometry/exact/mesh_io.hpp"
+#include "geometry/exact/surface_mesh.hpp"
+#include "geometry/mechanism_io.hpp"
+#include "geometry/orientation.hpp"
+#include "loci/locus_surfaces.hpp"
+#include "loci/shell_workspace.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace ex = pmloci::geometry::exact;
+namespace loci = pmloci::loci;
+using Eigen::Vector3d;
+
+const std::string kPrototype = PMLOCI_DATA_DIR "/mechanisms/prototype_table_3_1.json";
+constexpr double kDeg = M_PI / 180.0;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string name = (fs::temp_directory_path() / "pmloci_export_test_XXXXXX").string();
+    std::vector<char> b(name.begin(), name.end());
+    b.push_back('\0');
+    if (::mkdtemp(b.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = b.data();
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  fs::path operator/(const std::string& f) const { return path_ / f; }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+RunResult run_cli(const std::vector<std::string>& args, const TempDir& dir) {
+  std::string command = quote(PMLOCI_CLI_PATH);
+  for (const std::string& a : args) command += " " + quote(a);
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  command += " >" + quote(out.string()) + " 2>" + quote(err.string());
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_bytes(out);
+  r.err = read_bytes(err);
+  return r;
+}
+
+const pmloci::geometry::Mechanism& prototype() {
+  static const auto m = pmloci::geometry::load_mechanism(kPrototype);
+  return m;
+}
+
+Eigen::Matrix3d rotation(double phi, double theta, double psi) {
+  return pmloci::geometry::rotation_from_euler({phi * kDeg, theta * kDeg, psi * kDeg});
+}
+
+/// An implicit function of metres evaluated on millimetre coordinates (distances in mm).
+struct InMillimetres {
+  loci::ImplicitFunction f;
+  double value(const Vector3d& p) const { return f.value(1e-3 * p); }
+  Vector3d gradient(const Vector3d& p) const { return f.gradient(1e-3 * p); }
+};
+
+ex::MeshQuality check(const ex::TriangleMesh& mesh, const loci::ImplicitFunction& f_metres,
+                      bool closed) {
+  const InMillimetres f{f_metres};
+  // |S| / |grad S| is invariant to the scale of S; in mm coordinates, grad_mm = grad_m / 1000.
+  return ex::check_mesh(
+      mesh, [f](const Vector3d& p) { return f.value(p); },
+      [f](const Vector3d& p) { return Vector3d(1e-3 * f.gradient(p)); }, closed);
+}
+
+// The workspace at (10, 30, 30) deg at 2 mm: closed, outward, manifold, every vertex on the
+// boundary; the enclosed volume equals the Gauss-Kronrod volume of shell_volume within
+// area * tolerance (the mesh is inscribed up to the tolerance, sharp edges included).
+TEST(ExportCli, WorkspaceIsClosedOutwardWithTheWorkspaceVolume) {
+  TempDir dir;
+  const fs::path file = dir / "ws.stl";
+  const RunResult r = run_cli({"export", kPrototype, "--what", "workspace", "--tolerance", "2",
+                               "--format", "stl", "--out", file.string()},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("closed"), std::string::npos) << r.out;
+  const ex::TriangleMesh mesh = ex::read_mesh(file.string());
+  const auto shells = loci::leg_shells(prototype(), rotation(10, 30, 30));
+  const ex::MeshQuality q = check(mesh, loci::shell_workspace_function(shells), true);
+  EXPECT_TRUE(q.valid);
+  EXPECT_TRUE(q.closed);
+  EXPECT_TRUE(q.oriented);
+  EXPECT_EQ(q.non_manifold_vertices, 0u);
+  EXPECT_EQ(q.degenerate_faces, 0u);
+  EXPECT_LE(q.max_vertex_distance, 1e-3);  // mm; binary32 rounding of ~500 mm coordinates
+  const loci::ShellVolume v =
+      loci::shell_volume(shells, 1e-9, -std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(q.volume * 1e-9, v.volume, q.area * 1e-6 * 2e-3);
+  // The header states the unit and the tolerance.
+  const std::string header = read_bytes(file).substr(0, 80);
+  EXPECT_NE(header.find("units: mm"), std::string::npos) << header;
+  EXPECT_NE(header.find("tolerance: 2 mm"), std::string::npos) << header;
+}
+
+// Case 2 (3-RRRS) locus clipped to the workspace, OBJ: every vertex on S = 0 and in the
+// workspace within the tolerance, normals along grad S, manifold, no degenerate triangle.
+TEST(ExportCli, Locus2IsOnTheSurfaceInsideTheWorkspace) {
+  TempDir dir;
+  const fs::path file = dir / "locus2.obj";
+  const RunResult r = run_cli({"export", kPrototype, "--what", "locus2", "--orientation",
+                               "10,30,30", "--tolerance", "2", "--format", "obj", "--out",
+                               file.string()},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ex::TriangleMesh mesh = ex::read_mesh(file.string());
+  ASSERT_GT(mesh.triangles.size(), 100u);
+  const Eigen::Matrix3d Q = rotation(10, 30, 30);
+  const loci::Type2Surface s(prototype(), loci::ActuationCase::case2, Q);
+  const ex::MeshQuality q = check(mesh, s.function(), false);
+  EXPECT_TRUE(q.valid);
+  EXPECT_FALSE(q.closed);
+  EXPECT_TRUE(q.oriented) << q.misoriented_faces << " misoriented faces";
+  EXPECT_EQ(q.non_manifold_vertices, 0u);
+  EXPECT_EQ(q.degenerate_faces, 0u);
+  EXPECT_LE(q.max_vertex_distance, 2e-3);  // mm: the projection converges far below 2 mm
+  EXPECT_GE(q.min_angle_deg, 1.0);
+  const loci::ImplicitFunction w = loci::shell_workspace_function(loci::leg_shells(prototype(), Q));
+  for (const Vector3d& p : mesh.vertices) EXPECT_LE(w.value(1e-3 * p), 2e-3);
+}
+
+// Case 1 clipped to a box (the vertical cylinder over the conic), PLY: vertices in the box,
+// on the surface, and z-extent = the box's.
+TEST(ExportCli, Locus1ClippedToABoxIsACylinderInTheBox) {
+  TempDir dir;
+  const fs::path file = dir / "locus1.ply";
+  const RunResult r = run_cli({"export", kPrototype, "--what", "locus1", "--orientation",
+                               "10,0,0", "--box", "-400,400,-400,400,100,300", "--clip", "box",
+                               "--tolerance", "1", "--format", "ply", "--out", file.string()},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ex::TriangleMesh mesh = ex::read_mesh(file.string());
+  ASSERT_GT(mesh.triangles.size(), 50u);
+  const loci::Type2Surface s(prototype(), loci::ActuationCase::case1, rotation(10, 0, 0));
+  const ex::MeshQuality q = check(mesh, s.function(), false);
+  EXPECT_TRUE(q.valid);
+  EXPECT_TRUE(q.oriented);
+  EXPECT_EQ(q.non_manifold_vertices, 0u);
+  EXPECT_LE(q.max_vertex_distance, 1e-3);
+  double zmin = 1e9, zmax = -1e9;
+  for (const Vector3d& p : mesh.vertices) {
+    EXPECT_LE(std::abs(p.x()), 401.0);
+    EXPECT_LE(std::abs(p.y()), 401.0);
+    zmin = std::min(zmin, p.z());
+    zmax = std::max(zmax, p.z());
+  }
+  EXPECT_NEAR(zmin, 100.0, 1.0);
+  EXPECT_NEAR(zmax, 300.0, 1.0);
+}
+
+// Units: the same mesh written in mm and in m; mm coordinates = 1000 x m coordinates (OFF keeps
+// the doubles' shortest text, so the comparison is to rounding of the products); a rerun gives
+// byte-identical files.
+TEST(ExportCli, MillimetreFileIsAThousandTimesTheMetreFileAndRerunsAreIdentical) {
+  TempDir dir;
+  const fs::path mm = dir / "mm.off", mm2 = dir / "mm2.off", m = dir / "m.off";
+  const std::vector<std::string> base = {"export", kPrototype, "--what", "locus2",
+                                         "--format", "off"};
+  auto args = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  ASSERT_EQ(run_cli(args({"--tolerance", "3", "--out", mm.string()}), dir).exit_code, 0);
+  ASSERT_EQ(run_cli(args({"--tolerance", "3", "--out", mm2.string()}), dir).exit_code, 0);
+  const RunResult rm =
+      run_cli(args({"--units", "m,deg", "--tolerance", "0.003", "--out", m.string()}), dir);
+  ASSERT_EQ(rm.exit_code, 0) << rm.err;
+  EXPECT_EQ(read_bytes(mm), read_bytes(mm2));
+  const ex::TriangleMesh a = ex::read_mesh(mm.string()), b = ex::read_mesh(m.string());
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  ASSERT_EQ(a.triangles, b.triangles);
+  for (std::size_t k = 0; k < a.vertices.size(); ++k) {
+    EXPECT_LE((a.vertices[k] - 1e3 * b.vertices[k]).norm(), 1e-9 * a.vertices[k].norm() + 1e-12);
+  }
+  EXPECT_NE(read_bytes(m).find("# units: m\n"), std::string::npos);
+  EXPECT_NE(read_bytes(mm).find("# units: mm\n"), std::string::npos);
+  EXPECT_NE(read_bytes(mm).find("# tolerance: 3 mm\n"), std::string::npos);
+}
+
+// Bad input: exit 2, the message names the option, and no file (not even a partial one).
+TEST(ExportCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
+  TempDir dir;
+  const fs::path file = dir / "bad.stl";
+  struct Case {
+    std::vector<std::string> args;
+    std::string option;
+  };
+  const std::vector<Case> cases = {
+      {{"--what", "locus3", "--format", "stl"}, "--what"},
+      {{"--what", "locus1", "--format", "step"}, "--format"},
+      {{"--what", "locus1", "--format", "stl", "--tolerance", "-1"}, "--tolerance"},
+      {{"--what", "locus1", "--format", "stl", "--tolerance", "abc"}, "--tolerance"},
+      {{"--what", "locus1", "--format", "stl", "--box", "1,0,0,1,0,1"}, "--box"},
+      {{"--what", "locus1", "--format", "stl", "--box", "0,1,0,1"}, "--box"},
+      {{"--what", "locus1", "--format", "stl", "--clip", "box"}, "--clip"},
+      {{"--what", "locus1", "--format", "stl", "--clip", "sphere"}, "--clip"},
+      {{"--what", "locus1", "--format", "stl", "--orientation", "1,2"}, "--orientation"},
+      {{"--what", "locus1", "--format", "stl", "--facet-angle", "40"}, "--facet-angle"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> a = {"export", kPrototype};
+    a.insert(a.end(), c.args.begin(), c.args.end());
+    a.insert(a.end(), {"--out", file.string()});
+    const RunResult r = run_cli(a, dir);
+    EXPECT_EQ(r.exit_code, 2) << c.option << ": " << r.err;
+    EXPECT_NE(r.err.find(c.option), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(file)) << c.option;
+  }
+  const RunResult r = run_cli({"export", kPrototype, "--what", "workspace", "--format", "stl",
+                               "--out", (dir / "missing" / "x.stl").string()},
+                              dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  // No temporary file is left behind either.
+  for (const auto& e : fs::directory_iterator(dir.path())) {
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+}
+
+// The platform plane vertical (theta = 90 deg): det A1 vanishes identically (README, finding on
+// (4.14)); export refuses with exit 1 and a message instead of an empty or wrong mesh.
+TEST(ExportCli, Locus1WithVerticalPlatformIsARuntimeFailure) {
+  TempDir dir;
+  const fs::path file = dir / "v.stl";
+  const RunResult r = run_cli({"export", kPrototype, "--what", "locus1", "--orientation",
+                               "0,0,90", "--format", "stl", "--out", file.string()},
+                              dir);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("vertical"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(file));
+}
+
+}  // namespace

@@ -1,0 +1,225 @@
+// Tests of `pmloci workspace` and `pmloci sweep`: run the executable, check exit codes, messages
+// and outputs; the library (pmloci::loci) is the oracle for the numbers.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "geometry/mechanism_io.hpp"
+#include "geometry/orientation.hpp"
+#include "loci/constrained_workspace.hpp"
+#include "loci/coupled_workspace.hpp"
+#include "loci/design_sweep.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace g = pmloci::geometry;
+namespace l = pmloci::loci;
+using nlohmann::json;
+
+const std::string kOptimum1 = PMLOCI_DATA_DIR "/mechanisms/optimum_1_constant_orientation_table_3_2.json";
+const std::string kOptimum2 = PMLOCI_DATA_DIR "/mechanisms/optimum_2_coupled_table_3_2.json";
+constexpr double kDeg = M_PI / 180.0;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string name = (fs::temp_directory_path() / "pmloci_ws_cli_XXXXXX").string();
+    std::vector<char> buf(name.begin(), name.end());
+    buf.push_back('\0');
+    if (::mkdtemp(buf.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = buf.data();
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+RunResult run_cli(const std::vector<std::string>& args, const TempDir& dir) {
+  std::string cmd = quote(PMLOCI_CLI_PATH);
+  for (const std::string& a : args) cmd += " " + quote(a);
+  const fs::path out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
+  cmd += " >" + quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+TEST(WorkspaceCli, V1MatchesTheLibraryAndWritesBoundaryPoints) {
+  TempDir dir;
+  const std::string out = (dir.path() / "ws").string();
+  const RunResult r = run_cli({"workspace", kOptimum1, "--resolution", "31,21", "--out", out}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(read_text(fs::path(out) / "workspace.json"));
+  const g::Mechanism m = g::load_mechanism(kOptimum1);
+  l::RaySearchOptions o;
+  o.n_polar = 31;
+  o.n_azimuth = 21;
+  const double phi = l::phi_average(m.family->b, m.family->r, m.family->alpha1);
+  const l::ConstantOrientationWorkspace w = l::constant_orientation_workspace(
+      m, g::rotation_from_euler({phi, 0, 0}), l::ConstraintSet::constant_orientation(), o);
+  EXPECT_DOUBLE_EQ(j["volume_m3"].get<double>(), w.volume);
+  EXPECT_NEAR(j["volume"].get<double>(), w.volume * 1e9, 1e-6 * w.volume * 1e9);  // mm^3
+  EXPECT_EQ(j["volume_unit"], "mm^3");
+  EXPECT_NEAR(j["orientation"]["phi"].get<double>(), phi / kDeg, 1e-9);
+  EXPECT_EQ(j["active_constraints"]["cone"].get<int>(), w.active_counts[1]);
+  const std::string csv = read_text(fs::path(out) / "workspace_boundary.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 31 * 21);
+  EXPECT_NE(csv.find("cone"), std::string::npos);
+  EXPECT_NE(r.out.find("V1 = "), std::string::npos);
+}
+
+TEST(WorkspaceCli, ConstraintPresetsCombineWithNamesAndEquationNumbers) {
+  TempDir dir;
+  const std::string out = (dir.path() / "ws").string();
+  const RunResult r = run_cli({"workspace", kOptimum1, "--constraints", "mechanical,3.11,det_j_sign",
+                               "--resolution", "11,9", "--out", out}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(read_text(fs::path(out) / "workspace.json"));
+  const std::vector<std::string> on = j["constraints"].get<std::vector<std::string>>();
+  const std::vector<std::string> expected = {"leg_length", "cone", "interference", "z_floor",
+                                             "singular_cylinder", "det_j_sign"};
+  EXPECT_EQ(on, expected);
+  EXPECT_GT(j["volume_m3"].get<double>(), 0.0);
+}
+
+TEST(WorkspaceCli, CoupledV2MatchesTheLibrary) {
+  TempDir dir;
+  const std::string out = (dir.path() / "cw").string();
+  const RunResult r = run_cli({"workspace", kOptimum2, "--coupled", "--xy", "0,0", "--psi", "1.6",
+                               "--resolution", "13,30", "--out", out}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(read_text(fs::path(out) / "coupled.json"));
+  l::CoupledOptions o;
+  o.n_phi = 13;
+  o.n_z = 30;
+  const l::CoupledWorkspace w = l::coupled_workspace(g::load_mechanism(kOptimum2), 0, 0, 1.6 * kDeg, o);
+  EXPECT_DOUBLE_EQ(j["volume_m_rad2"].get<double>(), w.volume);
+  EXPECT_EQ(j["planes"].get<std::size_t>(), w.sections.size());
+  const std::string csv = read_text(fs::path(out) / "coupled_surface.csv");
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), 1 + 13 * w.sections.size());
+}
+
+TEST(WorkspaceCli, BadInputExitsTwoNamingTheOption) {
+  TempDir dir;
+  const std::string out = (dir.path() / "ws").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string option;
+  };
+  const std::vector<Case> cases = {
+      {{"workspace", kOptimum1, "--constraints", "cones", "--out", out}, "--constraints"},
+      {{"workspace", kOptimum1, "--resolution", "2,21", "--out", out}, "--resolution"},
+      {{"workspace", kOptimum1, "--resolution", "31", "--out", out}, "--resolution"},
+      {{"workspace", kOptimum1, "--orientation", "1,2", "--out", out}, "--orientation"},
+      {{"workspace", kOptimum1, "--mode", "some", "--out", out}, "--mode"},
+      {{"workspace", kOptimum1, "--psi", "3", "--out", out}, "--coupled"},
+      {{"workspace", kOptimum1, "--coupled", "--xy", "a,b", "--out", out}, "--xy"},
+      {{"sweep", kOptimum1, "--alpha1", "0:10", "--r", "400", "--out", out + ".csv"}, "--alpha1"},
+      {{"sweep", kOptimum1, "--alpha1", "45", "--r", "400:500:0", "--out", out + ".csv"}, "--r"},
+      {{"sweep", kOptimum1, "--alpha1", "45", "--r", "400", "--out", out + ".txt"}, "--out"},
+      {{"sweep", kOptimum1, "--alpha1", "45", "--r", "400", "--volume", "v3", "--out", out + ".csv"}, "--volume"},
+      {{"sweep", kOptimum1, "--alpha1", "45", "--r", "400", "--range", "0:9", "--out", out + ".csv"}, "--range"},
+  };
+  for (const Case& c : cases) {
+    const RunResult r = run_cli(c.args, dir);
+    EXPECT_EQ(r.exit_code, 2) << c.option << ": " << r.err;
+    EXPECT_NE(r.err.find(c.option), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out + ".csv"));
+}
+
+TEST(SweepCli, CsvAndJsonMatchTheLibraryAndRangesMerge) {
+  TempDir dir;
+  const std::string csv = (dir.path() / "s.csv").string(), js = (dir.path() / "s.json").string();
+  const std::vector<std::string> common = {"sweep", kOptimum1, "--alpha1", "40:50:2", "--alpha2", "0",
+                                           "--r", "480:520:2", "--resolution", "31,21"};
+  std::vector<std::string> a = common;
+  a.insert(a.end(), {"--out", csv, "--threads", "2"});
+  const RunResult r1 = run_cli(a, dir);
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  std::vector<std::string> b = common;
+  b.insert(b.end(), {"--out", js, "--range", "1:3", "--threads", "1"});
+  const RunResult r2 = run_cli(b, dir);
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  l::SweepSpec s;
+  s.base = g::load_mechanism(kOptimum1);
+  s.alpha1 = {40 * kDeg, 50 * kDeg};
+  s.alpha2 = {0.0};
+  s.r = {0.480, 0.520};
+  s.ray.n_polar = 31;
+  s.ray.n_azimuth = 21;
+  const l::SweepResult ref = l::evaluate_sweep(s, 0, 4);
+  std::istringstream lines(read_text(csv));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("index,alpha1[deg],alpha2[deg],r[mm],phi_av[deg],v1[mm^3]", 0), 0u) << line;
+  for (std::size_t k = 0; k < 4; ++k) {
+    ASSERT_TRUE(std::getline(lines, line));
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    EXPECT_EQ(std::stod(f[5]), ref.entries[k].volume * 1e9) << line;
+  }
+  const json j = json::parse(read_text(js));
+  ASSERT_EQ(j["entries"].size(), 2u);
+  EXPECT_EQ(j["entries"][0]["index"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(j["entries"][1]["volume"].get<double>(), ref.entries[2].volume * 1e9);
+  EXPECT_NE(r1.out.find("largest v1"), std::string::npos);
+}
+
+TEST(SweepCli, SigintCancelsAndWritesNothing) {
+  // A sweep far longer than the test; SIGINT after 1 s stops it: exit 1, no output file, no
+  // temporary file left behind.
+  TempDir dir;
+  const std::string out = (dir.path() / "long.csv").string();
+  std::string cmd = quote(PMLOCI_CLI_PATH) + " sweep " + quote(kOptimum1) +
+                    " --alpha1 10:80:40 --r 300:700:40 --threads 1 --out " + quote(out) +
+                    " >/dev/null 2>" + quote((dir.path() / "err.txt").string()) + " & pid=$!; sleep 1; kill -INT $pid; wait $pid";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_NE(read_text(dir.path() / "err.txt").find("cancelled"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir.path())) files += e.path().filename() != "err.txt";
+  EXPECT_EQ(files, 0);
+}
+
+}  // namespace
