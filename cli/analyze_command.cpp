@@ -39,14 +39,17 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/mesh_export.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/jacobians.hpp"
 #include "cli/report.hpp"
 #include "geometry/exact/exact_line.hpp"
+#include "geometry/exact/mesh_io.hpp"
 #include "geometry/exact/line_variety.hpp"
 #include "geometry/exact/mechanism_singularity.hpp"
 #include "geometry/orientation.hpp"
 #include "loci/dexterity_map.hpp"
+#include "loci/locus_surfaces.hpp"
 #include "loci/shell_workspace.hpp"
 #include "loci/type2_locus.hpp"
 #include "plotting/conic_map_figure.hpp"
@@ -416,6 +419,9 @@ std::vector<const pl::Polyline3*> at_height(const pl::SceneLayer& layer, double 
   return out;
 }
 
+/// Tolerance of the report's CAD meshes, relative to the workspace box diagonal.
+constexpr double kReportMeshRelativeTolerance = 2e-3;
+
 FigureResults write_analysis_figures(const FigureInputs& in, const std::string& dir) {
   const g::Mechanism& m = in.context.mechanism;
   const Eigen::Matrix3d& Q = in.figure_orientation;
@@ -693,6 +699,55 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
                "Leg-length workspace volume V(theta, psi) at phi = " + number_text(e.phi * deg) +
                    " deg: surface and map, maximum marked.",
                f.svg, f.png, f.script, f.data);
+  }
+
+  // CAD meshes at the figures' orientation: `pmloci export` with a tolerance relative to the
+  // workspace's size, coarse enough for the report's time budget.
+  if (volume.volume > 0.0) {
+    const lc::AxisBox box = lc::shell_workspace_bounds(shells);
+    const double tolerance = kReportMeshRelativeTolerance * (box.max - box.min).norm();
+    const double scale = 1.0 / g::metres_per(in.context.units.length);
+    report.add_section("CAD meshes",
+                       "Binary STL in " + len + " at " + orientation_text + ", tolerance " +
+                           number_text(tolerance * scale) + " " + len +
+                           " (Mesh_3 facet distance; " + number_text(kReportMeshRelativeTolerance) +
+                           " of the workspace box diagonal), clipped to the workspace; every "
+                           "vertex projected onto its surface. For other tolerances, formats or "
+                           "a box: pmloci export.");
+    Json meshes = Json::array();
+    for (const std::string what : {"locus1", "locus2", "workspace"}) {
+      CadMeshRequest request;
+      request.what = what;
+      request.Q = Q;
+      request.options.tolerance = tolerance;
+      ex::SurfaceMeshResult mesh;
+      try {
+        mesh = mesh_for_cad(m, request);
+      } catch (const CliError& err) {
+        report.add_text(what + ": " + err.what());
+        continue;
+      }
+      const ex::MeshQuality& q = mesh.quality;
+      if (q.triangles == 0) {
+        report.add_text(what + ": the surface does not meet the workspace (no mesh).");
+        continue;
+      }
+      const std::string name = "mesh_" + what + ".stl";
+      write_file_atomically(
+          (fs::path(dir) / name).string(),
+          ex::write_mesh(mesh.mesh, ex::MeshFormat::stl_binary, scale,
+                         cad_mesh_comments(what, len, tolerance * scale, m.name, orientation_text,
+                                           "workspace")));
+      report.add_file(name, std::to_string(q.triangles) + " triangles, " +
+                                (q.closed ? "closed" : "open") + ", " +
+                                std::to_string(q.components) + " component(s), max vertex "
+                                "distance " + number_text(q.max_vertex_distance * scale) + " " +
+                                len);
+      meshes.push_back({{"file", name}, {"what", what}, {"triangles", q.triangles},
+                        {"closed", q.closed}, {"oriented", q.oriented},
+                        {"tolerance", tolerance * scale}});
+    }
+    results.loci_json["meshes"] = meshes;
   }
 
   report.add_section("Equations", loci.source.empty()

@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/mesh_export.hpp"
 #include "geometry/exact/mesh_io.hpp"
 #include "geometry/exact/surface_mesh.hpp"
 #include "loci/locus_surfaces.hpp"
@@ -122,55 +123,20 @@ void run(const ExportOptions& o) {
                       "workspace");
   }
 
-  const std::vector<loci::LegShell> shells = loci::leg_shells(context.mechanism, Q);
-  const bool use_workspace = clip != "box";
-  const bool use_box = clip != "workspace";
-  loci::AxisBox region_box = use_workspace ? loci::shell_workspace_bounds(shells) : user_box;
-  if (use_workspace && use_box) region_box = loci::intersect_boxes(region_box, user_box);
-  bool empty_region = false;
-  for (int k = 0; k < 3; ++k) empty_region = empty_region || !(region_box.min[k] < region_box.max[k]);
-  ex::SurfaceMeshResult result;
-  if (!empty_region) {
-    const double margin = kBoundsMargin * (region_box.max - region_box.min).norm();
-    ex::MeshBounds bounds{region_box.min - Eigen::Vector3d::Constant(margin),
-                          region_box.max + Eigen::Vector3d::Constant(margin)};
-    std::vector<loci::ImplicitFunction> parts;
-    if (use_workspace) parts.push_back(loci::shell_workspace_function(shells));
-    if (use_box) parts.push_back(loci::box_function(user_box));
-    const loci::ImplicitFunction region = loci::intersection_function(parts);
-    if (o.what == "workspace") {
-      result = ex::mesh_region_boundary(region.value, region.gradient, bounds, mo);
-    } else {
-      const loci::ActuationCase c =
-          o.what == "locus1" ? loci::ActuationCase::case1 : loci::ActuationCase::case2;
-      if (c == loci::ActuationCase::case1 && std::abs(Q(2, 2)) < 1e-12) {
-        throw runtime_failure(
-            "--what locus1: at this orientation the platform plane is vertical (cos theta cos "
-            "psi = 0), where det(A1) vanishes identically: the whole region is Type II "
-            "singular and there is no surface to mesh");
-      }
-      const loci::ImplicitFunction S =
-          loci::Type2Surface(context.mechanism, c, Q).function();
-      result = ex::mesh_zero_set(S.value, S.gradient, region.value, region.gradient, bounds, mo);
-    }
-  }
+  CadMeshRequest request;
+  request.what = o.what;
+  request.Q = Q;
+  if (has_box) request.box = user_box;
+  request.clip = clip;
+  request.options = mo;
+  const ex::SurfaceMeshResult result = mesh_for_cad(context.mechanism, request);
   const double scale = 1.0 / geometry::metres_per(context.units.length);
   const std::array<double, 3>& a = orientation.given;
-  const std::string what_text =
-      o.what == "workspace"
-          ? "leg-length workspace boundary (3.3)"
-          : o.what == "locus1" ? "Type II locus, case 1 (theta_i2, theta_i3 actuated)"
-                               : "Type II locus, case 2 (theta_i1, dtheta_i3 actuated)";
-  // Unit and tolerance first: the 80-byte header of a binary STL keeps only the beginning.
-  std::vector<std::string> comments = {
-      "units: " + len,
-      "tolerance: " + fixed(mo.tolerance * scale) + " " + len,
-      "pmloci " PMLOCI_VERSION " export: " + what_text,
-      "mechanism: " + one_line(context.mechanism.name),
-      "orientation (phi, theta, psi) = (" + fixed(a[0]) + ", " + fixed(a[1]) + ", " +
-          fixed(a[2]) + ") " + angle_name(context.units) + ", " + euler_name(context.euler) +
-          " Euler angles",
-      "clip: " + clip + (has_box ? " (box " + one_line(o.box) + " " + len + ")" : "")};
+  const std::vector<std::string> comments = cad_mesh_comments(
+      o.what, len, mo.tolerance * scale, context.mechanism.name,
+      "(" + fixed(a[0]) + ", " + fixed(a[1]) + ", " + fixed(a[2]) + ") " +
+          angle_name(context.units) + ", " + euler_name(context.euler) + " Euler angles",
+      clip + (has_box ? " (box " + o.box + " " + len + ")" : ""));
   write_file_atomically(o.out, ex::write_mesh(result.mesh, format, scale, comments));
   const ex::MeshQuality& q = result.quality;
   std::cout << "pmloci export: wrote " << o.out << " (" << ex::to_string(format) << ", " << len
@@ -191,6 +157,55 @@ void run(const ExportOptions& o) {
 }
 
 }  // namespace
+
+ex::SurfaceMeshResult mesh_for_cad(const geometry::Mechanism& m, const CadMeshRequest& request) {
+  const std::vector<loci::LegShell> shells = loci::leg_shells(m, request.Q);
+  const bool use_workspace = request.clip != "box";
+  const bool use_box = request.clip != "workspace" && request.box.has_value();
+  loci::AxisBox region_box = use_workspace ? loci::shell_workspace_bounds(shells) : *request.box;
+  if (use_workspace && use_box) region_box = loci::intersect_boxes(region_box, *request.box);
+  for (int k = 0; k < 3; ++k) {
+    if (!(region_box.min[k] < region_box.max[k])) return {};
+  }
+  const double margin = kBoundsMargin * (region_box.max - region_box.min).norm();
+  const ex::MeshBounds bounds{region_box.min - Eigen::Vector3d::Constant(margin),
+                              region_box.max + Eigen::Vector3d::Constant(margin)};
+  std::vector<loci::ImplicitFunction> parts;
+  if (use_workspace) parts.push_back(loci::shell_workspace_function(shells));
+  if (use_box) parts.push_back(loci::box_function(*request.box));
+  const loci::ImplicitFunction region = loci::intersection_function(parts);
+  if (request.what == "workspace") {
+    return ex::mesh_region_boundary(region.value, region.gradient, bounds, request.options);
+  }
+  const loci::ActuationCase c =
+      request.what == "locus1" ? loci::ActuationCase::case1 : loci::ActuationCase::case2;
+  if (c == loci::ActuationCase::case1 && std::abs(request.Q(2, 2)) < 1e-12) {
+    throw runtime_failure(
+        "--what locus1: at this orientation the platform plane is vertical (cos theta cos "
+        "psi = 0), where det(A1) vanishes identically: the whole region is Type II "
+        "singular and there is no surface to mesh");
+  }
+  const loci::ImplicitFunction S = loci::Type2Surface(m, c, request.Q).function();
+  return ex::mesh_zero_set(S.value, S.gradient, region.value, region.gradient, bounds,
+                           request.options);
+}
+
+std::vector<std::string> cad_mesh_comments(const std::string& what, const std::string& unit,
+                                           double tolerance_in_unit,
+                                           const std::string& mechanism_name,
+                                           const std::string& orientation_text,
+                                           const std::string& clip_text) {
+  const std::string what_text =
+      what == "workspace" ? "leg-length workspace boundary (3.3)"
+      : what == "locus1"  ? "Type II locus, case 1 (theta_i2, theta_i3 actuated)"
+                          : "Type II locus, case 2 (theta_i1, dtheta_i3 actuated)";
+  return {"units: " + unit,
+          "tolerance: " + fixed(tolerance_in_unit) + " " + unit,
+          "pmloci " PMLOCI_VERSION " export: " + what_text,
+          "mechanism: " + one_line(mechanism_name),
+          "orientation (phi, theta, psi) = " + one_line(orientation_text),
+          "clip: " + one_line(clip_text)};
+}
 
 void add_export_command(CLI::App& app) {
   auto o = std::make_shared<ExportOptions>();

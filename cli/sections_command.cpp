@@ -184,10 +184,8 @@ void run(const SectionsOptions& o) {
     }
     std::vector<double> values;
     for (int i = 0; i < n; ++i) values.push_back(in_angle(r[0] + (r[1] - r[0]) * i / (n - 1), u));
-    if (!m.family) {
-      throw usage_error("--type-map: the conic classification needs a mechanism of the equilateral family");
-    }
-    const loci::ConicTypeMap map = loci::conic_type_map(m, varied, orientation.angles, values, values);
+    const loci::ConicTypeMap map =
+        loci::conic_type_map(locus, varied, orientation.angles, values, values);
     write_file_atomically(o.type_map, map.csv(ang == "deg"));
   }
 

@@ -22,6 +22,12 @@ struct Circle {
 /// from every other circle, so any small value works).
 constexpr double kMembershipTolerance = 1e-12;
 
+/// Relative slack (on the sum of the radii) within which two circles count as tangent. A tangent
+/// (or nearly tangent, closer than the membership tolerance) contact is a cut like an
+/// intersection: otherwise the test point of an arc could fall on the contact point, where the
+/// other constraint holds only up to tolerance, and an arc excluded everywhere else would be kept.
+constexpr double kTangencySlack = 1e-10;
+
 bool satisfies(const std::vector<LegShell>& shells, int skip_leg, bool skip_outer,
                const Eigen::Vector3d& p) {
   for (std::size_t j = 0; j < shells.size(); ++j) {
@@ -87,8 +93,12 @@ ShellSection shell_section(const std::vector<LegShell>& shells, double z) {
       const Circle& cb = circles[b];
       const Eigen::Vector2d d = cb.c - ca.c;
       const double dist = d.norm();
-      if (dist == 0.0 || dist >= ca.r + cb.r || dist <= std::abs(ca.r - cb.r)) continue;
-      // Angle of the chord's midpoint direction and half-angle of the chord seen from ca.c.
+      const double slack = kTangencySlack * (ca.r + cb.r);
+      if (dist == 0.0 || dist > ca.r + cb.r + slack || dist < std::abs(ca.r - cb.r) - slack) {
+        continue;  // concentric, disjoint or nested: no contact
+      }
+      // Angle of the chord's midpoint direction and half-angle of the chord seen from ca.c (0 or
+      // pi at a tangency: a double cut at the contact point).
       const double base = std::atan2(d.y(), d.x());
       const double cos_h = (ca.r * ca.r + dist * dist - cb.r * cb.r) / (2 * ca.r * dist);
       const double h = std::acos(std::clamp(cos_h, -1.0, 1.0));

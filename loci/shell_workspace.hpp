@@ -7,10 +7,11 @@
 /// intersection of these spherical shells; every leg counts, passive legs included.
 ///
 /// z-sections are intersections of annuli, computed as exact circular arcs (floating point):
-/// each circle is split at its intersections with the others and an arc belongs to the boundary
-/// iff its midpoint satisfies every other constraint. The area follows from Green's theorem on
-/// the arcs (closed form per arc), and the volume from adaptive Gauss-Kronrod (7-15) integration
-/// of the area over z, split at the poles of every sphere.
+/// each circle is split at its intersections with the others (tangency points included, as
+/// double cuts) and an arc belongs to the boundary iff its midpoint satisfies every other
+/// constraint. The area follows from Green's theorem on the arcs (closed form per arc), and the
+/// volume from adaptive Gauss-Kronrod (7-15) integration of the area over z, split at the poles
+/// of every sphere.
 
 #include <vector>
 

@@ -89,7 +89,7 @@ Type2Locus type2_locus_case2(const geometry::Mechanism& m);
 /// The conic of condition 5a (case 1) at one orientation, E1 x^2 + E2 y^2 + E3 xy + E4 x + E5 y
 /// + E6 = 0 (eqs. (4.16), (A.12)), and its classification (eq. (4.18) and the degenerate cases).
 struct Conic5a {
-  /// E1..E6 as classified [SI: E1..E3 per m^2, E4, E5 per m, E6 times the unit of the source]:
+  /// E1..E6 as classified (lengths in m, so E1..E3 : E4, E5 : E6 scale as m^-2 : m^-1 : 1):
   /// conic_5a(m, Q) gives those of the generated conic kernel (coprime-integer normalisation,
   /// content factor divided out); a derived table gives those of the collapsed det_basis, which
   /// carry the content factor (for every geometry tried, a constant times cos theta cos psi).
@@ -105,7 +105,10 @@ struct Conic5a {
                      ///< empty, whole plane
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< when delta != 0 [m]
   Eigen::Vector2d semi_axes = Eigen::Vector2d::Zero();  ///< ellipse/hyperbola [m]
-  Eigen::Matrix2d axes = Eigen::Matrix2d::Identity();   ///< columns: unit axis directions
+  /// Columns: unit axis directions, in ascending order of the eigenvalues of
+  /// [[E1, E3/2], [E3/2, E2]] (semi_axes in the same order; a negative common factor of the E_i
+  /// reverses the order).
+  Eigen::Matrix2d axes = Eigen::Matrix2d::Identity();
 };
 
 /// Relative tolerance of the conic classification: a combination of degree n in the E_i (delta:
@@ -135,16 +138,17 @@ Conic5a conic_5a(const geometry::Mechanism& m, const Eigen::Matrix3d& Q);
 
 /// Relative size below which the coefficients of the conic collapsed from a derived table count
 /// as rounding noise: every |E_i| <= this times sum_k |term_k| of the table terms that add up to
-/// E_i at the orientation (the content factor vanishes, e.g. Q_zz = 0: every position is Type II
-/// singular).
+/// E_i at the orientation (they cancel: every position is Type II singular there).
 inline constexpr double kConicVanishingRelative = 1e-9;
 
 /// The 5a conic of any case-1 locus at orientation Q: for the family kernels, conic_5a(m, Q)
 /// of that member; for a derived table (any mechanism), classify_conic() of the coefficients of
 /// the collapsed polynomial at_orientation(Q), or "whole plane" (E_i and delta 0,
 /// delta_normalised NaN) where they vanish to rounding (kConicVanishingRelative).
-/// \note At Q_zz = 0 the family kernels still give the conic factor's type, a table gives
-/// "whole plane" (it cannot divide the content factor out at one orientation).
+/// \note A table is classified with its content factor. Where its terms carry that factor
+/// explicitly (checked for the asymmetric test mechanism at psi = 90 deg), the rounded
+/// cos(pi/2) ~ 6e-17 scales them alike and the conic factor is still classified, as by the family
+/// kernels; terms that cancel to rounding give "whole plane".
 /// @throws std::invalid_argument for a case-2 locus, or a table that is not quadratic in (x, y)
 /// and free of z.
 Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q);

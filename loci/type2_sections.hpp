@@ -180,7 +180,8 @@ struct ConicTypeMap {
 };
 /// The map for any case-1 locus: the family kernels (delta in the kernel's normalisation) or a
 /// table derived for any mechanism (delta of the collapsed det_basis, which carries the content
-/// factor; "whole plane" where that factor vanishes, see conic_5a(const Type2Locus&, ...)).
+/// factor, which changes neither the type nor delta_normalised; "whole plane" where the collapsed
+/// coefficients cancel to rounding, see conic_5a(const Type2Locus&, ...)).
 /// @param case1 Type2Locus::family(m, case1) or Type2Locus::from_table() of a case-1 table.
 /// @param varied two distinct indices in {0, 1, 2}; @param a, b angle values [rad].
 /// @throws std::invalid_argument for a case-2 locus, a bad `varied` or empty `a`, `b`.

@@ -58,10 +58,6 @@ std::string to_string(ConicKind k) {
   return "";
 }
 
-std::array<double, 6> conic_coefficients(const loci::XyzPolynomial& f) {
-  return loci::conic_coefficients(f);
-}
-
 ConicKind conic_kind(const std::array<double, 6>& E, double zero_scale) {
   double scale = 0.0;
   for (double e : E) scale = std::max(scale, std::abs(e));

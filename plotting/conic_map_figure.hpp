@@ -34,9 +34,9 @@ enum class ConicKind {
 /// "elliptic", "parabolic", "hyperbolic", "vanishing".
 std::string to_string(ConicKind k);
 
-/// The E1..E6 of (4.16) read off a case-1 locus polynomial (loci::conic_coefficients()).
+/// The E1..E6 of (4.16) read off a case-1 locus polynomial: loci::conic_coefficients().
 /// @throws std::invalid_argument unless f is of degree <= 2 in (x, y) and free of z.
-std::array<double, 6> conic_coefficients(const loci::XyzPolynomial& f);
+using loci::conic_coefficients;
 /// The kind of loci::classify_conic(E); `vanishing` when max |E_i| <= `zero_scale` (or all 0).
 ConicKind conic_kind(const std::array<double, 6>& E, double zero_scale = 0.0);
 /// delta of (4.18) with E1 = 1 (NaN if E1 = 0): loci::classify_conic(E).delta_normalised.

@@ -131,8 +131,8 @@ void five_bar_leg_chain(const g::Leg& leg, const g::LegKinematics& k, const g::P
   c.add_fixed(Motion::tz, -leg.platform.z());
 }
 
-bool five_bar_stiffness(const g::Mechanism& m, const FiveBarStiffnessModel& model,
-                        const g::Pose& pose, Matrix6& K) {
+bool five_bar_stiffness_by_chains(const g::Mechanism& m, const FiveBarStiffnessModel& model,
+                                  const g::Pose& pose, Matrix6& K) {
   K.setZero();
   thread_local Chain chain;  // storage reused across calls (no allocation on the hot path)
   for (const g::Leg& leg : m.legs) {
@@ -140,6 +140,158 @@ bool five_bar_stiffness(const g::Mechanism& m, const FiveBarStiffnessModel& mode
     if (k.status != g::LegStatus::ok) return false;
     five_bar_leg_chain(leg, k, pose, model, chain);
     K += leg_stiffness(chain).K;  // eq. (13)
+  }
+  return true;
+}
+
+FiveBarStiffness::LegModel FiveBarStiffness::leg_model(const g::Leg& leg,
+                                                       const FiveBarStiffnessModel& model) {
+  LegModel out;
+  out.l1 = leg.l1;
+  out.l5 = leg.l5;
+  out.platform = leg.platform;
+  out.actuator_compliance = actuator_compliance(model.actuator_stiffness);
+  out.link1 = beam_compliance(model.link1, leg.l1);
+  out.link5 = beam_compliance(model.link5, leg.l5);
+  std::array<g::Joint, 2> planar_joints{};
+  int planar_count = 0;
+  for (g::Joint j : leg.actuated) {
+    if (j == g::Joint::theta1) {
+      out.theta1_spring = true;
+    } else {
+      PMLOCI_CHECK_ARG(planar_count < 2, "a leg has at most 2 actuated joints");
+      planar_joints[static_cast<std::size_t>(planar_count++)] = j;
+    }
+  }
+  // The planar basis of five_bar_leg_chain(): spring coordinates a = A x, x = A^{-1} a, or
+  // x = A^+ a + null * p with one actuator, or the identity (two passive coordinates).
+  Eigen::Matrix<double, Eigen::Dynamic, 2, 0, 2, 2> A(planar_count, 2);
+  for (int r = 0; r < planar_count; ++r) A.row(r) = planar_row(planar_joints[static_cast<std::size_t>(r)]);
+  if (planar_count == 2) {
+    out.planar_basis = A.inverse();
+  } else if (planar_count == 1) {
+    const Eigen::Vector2d a = A.row(0).transpose();
+    out.planar_basis.col(0) = a / a.squaredNorm();
+    out.planar_basis.col(1) = Eigen::Vector2d(-a.y(), a.x()) / a.norm();
+  }
+  out.planar_springs = planar_count;
+  out.passive_count = (out.theta1_spring ? 0 : 1) + (2 - planar_count) + 3;
+  return out;
+}
+
+FiveBarStiffness::FiveBarStiffness(const g::Mechanism& m, const FiveBarStiffnessModel& model)
+    : legs_(m.legs) {
+  models_.reserve(m.legs.size());
+  for (const g::Leg& leg : m.legs) models_.push_back(leg_model(leg, model));
+}
+
+namespace {
+
+/// Jacobian column (dp, dphi) of a rotation about the unit axis `a` through `o` (Chain::jacobians()).
+inline Vector6 rotation_column(const Eigen::Vector3d& a, const Eigen::Vector3d& o,
+                               const Eigen::Vector3d& end) {
+  Vector6 c;
+  c << a.cross(end - o), a;
+  return c;
+}
+
+/// S += J_b C J_b^T for a 6-dof spring V_s (eq. (18)) of compliance C in the frame (R, o): its
+/// columns are (R e_k, 0) and (R e_k x (end - o), R e_k) (Chain::compliance_product()).
+inline void add_spring6(const Eigen::Matrix3d& R, const Eigen::Vector3d& o,
+                        const Eigen::Vector3d& end, const Matrix6& C, Matrix6& S) {
+  const Eigen::Vector3d r = end - o;
+  Matrix6 Jb;
+  Jb.topLeftCorner<3, 3>() = R;
+  Jb.bottomLeftCorner<3, 3>().setZero();
+  for (int k = 0; k < 3; ++k) Jb.block<3, 1>(0, 3 + k) = R.col(k).cross(r);
+  Jb.bottomRightCorner<3, 3>() = R;
+  S.noalias() += Jb * C * Jb.transpose();
+}
+
+}  // namespace
+
+FiveBarStiffness::LegJacobians FiveBarStiffness::leg_jacobians(const LegModel& lm,
+                                                               const g::LegKinematics& k,
+                                                               const g::Pose& pose) {
+  // Frames of the chain in closed form (class comment), from the IK's unit vectors:
+  // a = R_z(theta1) x = u / rho (eq. (2.25)), R_z(theta1) R_x(theta3) y = n_i2 (eq. (4.3)),
+  // R_z(theta1) R_x(theta2) y = n_i3 (eq. (4.4)), and R_z(theta1) R_x(theta) z = a x (that y).
+  const Eigen::Vector3d a = k.u / k.rho;
+  // R_z(theta1) R_x(theta) R_z(90 deg) = [R_z(theta1) R_x(theta) y, -a, R_z(theta1) R_x(theta) z].
+  Eigen::Matrix3d R1, R5;
+  R1 << k.n2, -a, a.cross(k.n2);
+  R5 << k.n3, -a, a.cross(k.n3);
+  const Eigen::Vector3d& P0 = k.P0;
+  const Eigen::Vector3d P1 = P0 + lm.l1 * k.n2;
+  const Eigen::Vector3d P5 = P1 + lm.l5 * k.n3;
+  LegJacobians J;
+  J.end = P5 - pose.Q * lm.platform;
+  const Eigen::Vector3d& end = J.end;
+
+  // Planar joints: x = (d theta3, d Delta) acts through R_x at P0 and at P1 (file comment).
+  const Vector6 planar0 = rotation_column(a, P0, end), planar1 = rotation_column(a, P1, end);
+  auto planar_column = [&](int coordinate) -> Vector6 {
+    const Eigen::Vector2d x = lm.planar_basis.col(coordinate);
+    Vector6 c = Vector6::Zero();
+    if (x[0] != 0.0) c += x[0] * planar0;
+    if (x[1] != 0.0) c += x[1] * planar1;
+    return c;
+  };
+
+  // S of eq. (10), spring blocks in the order of five_bar_leg_chain().
+  Matrix6& S = J.S;
+  S.setZero();
+  const double ca = lm.actuator_compliance;
+  const Vector6 theta1 = rotation_column(Eigen::Vector3d::UnitZ(), P0, end);
+  if (lm.theta1_spring) S.noalias() += ca * theta1 * theta1.transpose();
+  for (int s = 0; s < lm.planar_springs; ++s) {
+    const Vector6 c = planar_column(s);
+    S.noalias() += ca * c * c.transpose();
+  }
+  add_spring6(R1, P1, end, lm.link1, S);
+  add_spring6(R5, P5, end, lm.link5, S);
+
+  // J_q in the order of five_bar_leg_chain(): theta1, planar, spherical joint.
+  J.J_q.resize(6, lm.passive_count);
+  int col = 0;
+  if (!lm.theta1_spring) J.J_q.col(col++) = theta1;
+  for (int p = lm.planar_springs; p < 2; ++p) J.J_q.col(col++) = planar_column(p);
+  for (int axis = 0; axis < 3; ++axis) J.J_q.col(col++) = rotation_column(pose.Q.col(axis), P5, end);
+  return J;
+}
+
+FiveBarStiffness::LegJacobians FiveBarStiffness::leg_jacobians(std::size_t i,
+                                                               const g::LegKinematics& k,
+                                                               const g::Pose& pose) const {
+  return leg_jacobians(models_.at(i), k, pose);
+}
+
+LegStiffness FiveBarStiffness::leg_stiffness(std::size_t i, const g::LegKinematics& k,
+                                             const g::Pose& pose) const {
+  const LegJacobians J = leg_jacobians(models_.at(i), k, pose);
+  return stiffness::leg_stiffness(J.J_q, J.S);
+}
+
+bool FiveBarStiffness::stiffness(const g::Pose& pose, Matrix6& K) const {
+  K.setZero();
+  for (std::size_t i = 0; i < models_.size(); ++i) {
+    const g::LegKinematics k = g::solve_leg_ik(legs_[i], pose);
+    if (k.status != g::LegStatus::ok) return false;
+    const LegJacobians J = leg_jacobians(models_[i], k, pose);
+    K += stiffness::leg_stiffness(J.J_q, J.S).K;  // eq. (13)
+  }
+  return true;
+}
+
+bool five_bar_stiffness(const g::Mechanism& m, const FiveBarStiffnessModel& model,
+                        const g::Pose& pose, Matrix6& K) {
+  K.setZero();
+  for (const g::Leg& leg : m.legs) {
+    const FiveBarStiffness::LegModel lm = FiveBarStiffness::leg_model(leg, model);
+    const g::LegKinematics k = g::solve_leg_ik(leg, pose);
+    if (k.status != g::LegStatus::ok) return false;
+    const FiveBarStiffness::LegJacobians J = FiveBarStiffness::leg_jacobians(lm, k, pose);
+    K += leg_stiffness(J.J_q, J.S).K;  // eq. (13)
   }
   return true;
 }
@@ -181,7 +333,6 @@ StiffnessMap stiffness_map(const g::Mechanism& m, const FiveBarStiffnessModel& m
                    "half_width must be a finite number > 0 [m], got " << half_width);
   PMLOCI_CHECK_ARG(std::isfinite(z) && centre.allFinite(), "z and centre must be finite");
   PMLOCI_CHECK_ARG(L > 0.0 && std::isfinite(L), "characteristic length must be > 0 [m]");
-  actuator_compliance(model.actuator_stiffness);
   StiffnessMap map;
   for (int k = 0; k < n; ++k) {
     const double t = -half_width + 2 * half_width * k / (n - 1);
@@ -191,6 +342,7 @@ StiffnessMap stiffness_map(const g::Mechanism& m, const FiveBarStiffnessModel& m
   const double nan = std::numeric_limits<double>::quiet_NaN();
   map.lambda_min = map.translational = map.rotational = map.directional =
       Eigen::MatrixXd::Constant(n, n, nan);
+  const FiveBarStiffness evaluator(m, model);
   auto rows = [&](int first, int step) {
     Matrix6 K;
     for (int i = first; i < n; i += step) {
@@ -198,7 +350,7 @@ StiffnessMap stiffness_map(const g::Mechanism& m, const FiveBarStiffnessModel& m
         const g::Pose pose{Eigen::Vector3d(map.x[static_cast<std::size_t>(i)],
                                            map.y[static_cast<std::size_t>(j)], z),
                            Q};
-        if (!five_bar_stiffness(m, model, pose, K)) continue;
+        if (!evaluator.stiffness(pose, K)) continue;
         const StiffnessSummary s = summarize(K, L, u);
         map.lambda_min(i, j) = s.lambda_min;
         map.translational(i, j) = s.translational_compliance;

@@ -23,6 +23,7 @@
 /// Conventions: twists (dp of C, dphi) and wrenches (force, moment about C), fixed-frame axes,
 /// force first; K in [N/m, N/rad, N m/rad] blocks.
 
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -56,10 +57,80 @@ void five_bar_leg_chain(const geometry::Leg& leg, const geometry::LegKinematics&
                         const geometry::Pose& pose, const FiveBarStiffnessModel& model,
                         Chain& chain);
 
-/// Manipulator stiffness K_m = sum_i K_i (eq. (13)) at `pose`, about C, fixed-frame axes.
-/// @return false (K unspecified) if a leg cannot reach the pose.
+/// The leg models of a mechanism with its elastic parameters, built once: everything of the leg
+/// chains (file comment) that does not depend on the pose (actuation structure and the planar
+/// coordinate basis, beam compliances of eq. (14) in the link frames, actuator compliances,
+/// link lengths and attachment points), validated at construction. Per pose only the frames of
+/// the chain are formed, in closed form from the IK angles (section 2.1 of the thesis):
+///   theta_i1 about z through P_i0; theta_i3 and the relative joint about a = R_z(theta_i1) x
+///   through P_i0 and P_i1 = P_i0 + l_i1 R_z(theta_i1) R_x(theta_i3) y; the link l_i1 spring frame
+///   R_z(theta_i1) R_x(theta_i3) R_z(90 deg) at P_i1, the link l_i5 spring frame
+///   R_z(theta_i1) R_x(theta_i2) R_z(90 deg) at P_i5 = P_i1 + l_i5 R_z(theta_i1) R_x(theta_i2) y;
+///   the spherical joint's axes Q x, Q y, Q z at P_i5; the end C = P_i5 - Q b_i,
+/// which is the product of eq. (1) with the constant factors multiplied out (R_align makes the
+/// frame after the alignment exactly Q). The Jacobian columns are those of Chain::jacobians(),
+/// S is accumulated block by block as in Chain::compliance_product() (eq. (10)) without forming
+/// J_theta, and the leg stiffness is leg_stiffness(PassiveJacobian, S) (eq. (11)). The result equals
+/// leg_stiffness(five_bar_leg_chain(...)) up to rounding; no heap allocation per pose.
+class FiveBarStiffness {
+ public:
+  /// @throws std::invalid_argument on a bad model (actuator stiffness <= 0, beam section or link
+  /// length not > 0) or a leg with more than two planar actuated joints.
+  FiveBarStiffness(const geometry::Mechanism& m, const FiveBarStiffnessModel& model);
+
+  std::size_t leg_count() const { return models_.size(); }
+
+  /// J_q and S of one leg at a solved posture (fixed-frame axes, about the chain's end C).
+  struct LegJacobians {
+    PassiveJacobian J_q;          ///< 6 x passive coordinates, eq. (2), Chain::jacobians() order
+    Matrix6 S = Matrix6::Zero();  ///< J_theta K_theta^{-1} J_theta^T, eq. (10) [m/N, 1/N, rad/(N m)]
+    Eigen::Vector3d end = Eigen::Vector3d::Zero();  ///< end point of the chain (= C) [m]
+  };
+  /// @param i leg index, @param k its solved IK (status ok; not checked here).
+  LegJacobians leg_jacobians(std::size_t i, const geometry::LegKinematics& k,
+                             const geometry::Pose& pose) const;
+  /// Stiffness of leg i (eq. (11)) at a solved posture: leg_stiffness() of leg_jacobians().
+  LegStiffness leg_stiffness(std::size_t i, const geometry::LegKinematics& k,
+                             const geometry::Pose& pose) const;
+  /// K_m = sum_i K_i (eq. (13)) at `pose`, about C, fixed-frame axes.
+  /// @return false (K unspecified) if a leg cannot reach the pose.
+  bool stiffness(const geometry::Pose& pose, Matrix6& K) const;
+
+  /// Pose-independent part of one leg chain.
+  struct LegModel {
+    double l1 = 0.0, l5 = 0.0;      ///< link lengths l_i1, l_i5 [m]
+    Eigen::Vector3d platform = Eigen::Vector3d::Zero();  ///< b_i, platform frame [m]
+    bool theta1_spring = false;     ///< theta_i1 actuated (spring coordinate) or passive
+    int planar_springs = 0;         ///< actuated planar coordinates (0, 1 or 2)
+    /// Columns: (d theta_i3, d Delta) per unit planar coordinate, springs first (file comment).
+    Eigen::Matrix2d planar_basis = Eigen::Matrix2d::Identity();
+    double actuator_compliance = 0.0;  ///< 1 / k_act [rad/(N m)]
+    Matrix6 link1 = Matrix6::Zero();   ///< beam compliance of l_i1 (eq. (14)), its own frame
+    Matrix6 link5 = Matrix6::Zero();   ///< beam compliance of l_i5 (eq. (14)), its own frame
+    int passive_count = 0;          ///< columns of J_q
+  };
+  /// Builds the model of one leg. @throws std::invalid_argument as the constructor.
+  static LegModel leg_model(const geometry::Leg& leg, const FiveBarStiffnessModel& model);
+  /// leg_jacobians() of a leg model at the solved posture k of its leg.
+  static LegJacobians leg_jacobians(const LegModel& leg, const geometry::LegKinematics& k,
+                                    const geometry::Pose& pose);
+
+ private:
+  std::vector<geometry::Leg> legs_;  // for the IK
+  std::vector<LegModel> models_;
+};
+
+/// Manipulator stiffness K_m = sum_i K_i (eq. (13)) at `pose`, about C, fixed-frame axes, by the
+/// leg models of FiveBarStiffness (built on the stack per call; reuse a FiveBarStiffness object
+/// in loops). @return false (K unspecified) if a leg cannot reach the pose.
+/// @throws std::invalid_argument on a bad model (as FiveBarStiffness).
 bool five_bar_stiffness(const geometry::Mechanism& m, const FiveBarStiffnessModel& model,
                         const geometry::Pose& pose, Matrix6& K);
+/// The same by the general VJM chains: five_bar_leg_chain() and leg_stiffness(const Chain&) per
+/// leg (the reference the fast path is tested against).
+bool five_bar_stiffness_by_chains(const geometry::Mechanism& m,
+                                  const FiveBarStiffnessModel& model, const geometry::Pose& pose,
+                                  Matrix6& K);
 
 /// K_h = D K D with D = diag(1, 1, 1, 1/L, 1/L, 1/L): the stiffness for twists (dp, L dphi),
 /// all entries in [N/m] (rotations measured as displacements of a point at distance L).

@@ -330,11 +330,11 @@ Chain::Jacobians Chain::jacobians_by_derivative() const {
 
 namespace {
 
-/// K = N (N^T S N)^+ N^T on the orthonormal basis N = the last m columns of U (leg_stiffness()).
-/// Basis and Square hold 6 x m and m x m (fixed-size when m is known).
-template <class Basis, class Square>
-void complement_stiffness(const Matrix6& U, int m, const Matrix6& S, LegStiffness& out) {
-  const Basis N = U.rightCols(m);
+/// K = N (N^T S N)^+ N^T on the orthonormal basis N (6 x m) of the complement of range(J_q)
+/// (leg_stiffness()). Square holds m x m (fixed-size when m is known).
+template <class Square, class Basis>
+void complement_stiffness(const Basis& N, const Matrix6& S, LegStiffness& out) {
+  const int m = static_cast<int>(N.cols());
   const Square P = N.transpose() * S * N;  // compliance on the complement of range(J_q)
   const Eigen::LLT<Square> llt(P);
   if (llt.info() == Eigen::Success) {
@@ -364,52 +364,69 @@ void complement_stiffness(const Matrix6& U, int m, const Matrix6& S, LegStiffnes
   out.K = 0.5 * (out.K + out.K.transpose()).eval();
 }
 
-/// Orthonormal basis of the complement of range(J_q): rank-revealing QR with column pivoting
-/// (the first step of a complete orthogonal decomposition), J_q P = Q R; the first r columns of
-/// Q span range(J_q), the last 6 - r its orthogonal complement. Returns r, Q in U.
-template <class Passive>
-int passive_range(const Passive& Jq, Matrix6& U) {
-  U.setIdentity();
-  if (Jq.cols() == 0) return 0;
-  const Eigen::ColPivHouseholderQR<Passive> qr(Jq);
+/// Rank of J_q from its column-pivoted QR J_q P = Q R (the first step of a complete orthogonal
+/// decomposition): the number of pivots |R_kk| > kPassiveRankTolerance * max(1, |R_00|).
+template <class QR>
+int passive_rank(const QR& qr, Eigen::Index cols) {
   const auto R = qr.matrixR();
-  const Eigen::Index k_max = std::min<Eigen::Index>(6, Jq.cols());
+  const Eigen::Index k_max = std::min<Eigen::Index>(6, cols);
   const double threshold = kPassiveRankTolerance * std::max(1.0, std::abs(R(0, 0)));
   int r = 0;
   for (Eigen::Index k = 0; k < k_max; ++k) r += std::abs(R(k, k)) > threshold ? 1 : 0;
-  U = qr.householderQ();
   return r;
 }
 
 using DynamicBasis = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
 using DynamicSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
 
+/// leg_stiffness() on the small storage: the last 6 - r columns of Q (an orthonormal basis of
+/// the complement of range(J_q)) by applying the Householder reflectors to them only.
+template <class Passive>
+LegStiffness small_leg_stiffness(const Passive& Jq, const Matrix6& S) {
+  LegStiffness out;
+  if (Jq.cols() == 0) {
+    const Matrix6 N = Matrix6::Identity();
+    complement_stiffness<Matrix6>(N, S, out);
+    return out;
+  }
+  const Eigen::ColPivHouseholderQR<Passive> qr(Jq);
+  out.passive_rank = passive_rank(qr, Jq.cols());
+  const int m = 6 - out.passive_rank;
+  if (m == 2) {
+    Eigen::Matrix<double, 6, 2> N = Matrix6::Identity().rightCols<2>();
+    N.applyOnTheLeft(qr.householderQ());
+    complement_stiffness<Eigen::Matrix2d>(N, S, out);
+  } else if (m > 0) {
+    DynamicBasis N = Matrix6::Identity().rightCols(m);
+    N.applyOnTheLeft(qr.householderQ());
+    complement_stiffness<DynamicSquare>(N, S, out);
+  }
+  return out;
+}
+
 }  // namespace
 
 LegStiffness leg_stiffness(const Chain::Jacobians& jacobians, const Matrix6& S) {
+  const JacobianBlock& Jq = jacobians.J_q;
   LegStiffness out;
-  Matrix6 U;
-  out.passive_rank = passive_range(jacobians.J_q, U);
+  // Orthonormal basis N of the complement of range(J_q): the first r columns of Q span
+  // range(J_q), the last 6 - r its orthogonal complement.
+  Matrix6 U = Matrix6::Identity();
+  if (Jq.cols() > 0) {
+    const Eigen::ColPivHouseholderQR<JacobianBlock> qr(Jq);
+    out.passive_rank = passive_rank(qr, Jq.cols());
+    U = qr.householderQ();
+  }
   const int m = 6 - out.passive_rank;
-  if (m > 0) complement_stiffness<DynamicBasis, DynamicSquare>(U, m, S, out);
+  if (m == 0) return out;
+  const DynamicBasis N = U.rightCols(m);
+  complement_stiffness<DynamicSquare>(N, S, out);
   return out;
 }
 
 LegStiffness leg_stiffness(const PassiveJacobian& J_q, const Matrix6& S) {
-  LegStiffness out;
-  Matrix6 U;
-  if (J_q.cols() == 4) {
-    out.passive_rank = passive_range(Eigen::Matrix<double, 6, 4>(J_q), U);
-  } else {
-    out.passive_rank = passive_range(J_q, U);
-  }
-  const int m = 6 - out.passive_rank;
-  if (m == 2) {
-    complement_stiffness<Eigen::Matrix<double, 6, 2>, Eigen::Matrix2d>(U, m, S, out);
-  } else if (m > 0) {
-    complement_stiffness<DynamicBasis, DynamicSquare>(U, m, S, out);
-  }
-  return out;
+  if (J_q.cols() == 4) return small_leg_stiffness(Eigen::Matrix<double, 6, 4>(J_q), S);
+  return small_leg_stiffness(J_q, S);
 }
 
 LegStiffness leg_stiffness(const Chain& chain) {

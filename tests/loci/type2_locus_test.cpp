@@ -203,5 +203,95 @@ TEST(Type2Locus, JointSpaceCondition5aMatchesA17AndTheConic) {
   }
 }
 
+// Oracle: closed forms. (x - 1)^2 / 4 + (y + 2)^2 = 1 expanded (ellipse, centre (1, -2), semi-axes
+// 2 and 1), x^2 + y^2 = 9 (circle), x^2 / 4 - y^2 = 1 rotated by 30 deg (hyperbola), y = x^2
+// (parabola), (x - y)(x + y) = 0 (line pair), (x - 1)(x + 1) = 0 (parallel lines), x^2 + y^2 = 0
+// (point), x^2 + y^2 + 1 = 0 (empty), 0 (whole plane); delta of (4.18) by hand.
+TEST(ClassifyConic, ClosedForms) {
+  // (x^2 - 2x + 1) / 4 + y^2 + 4y + 4 - 1 = 0.
+  const Conic5a e = classify_conic({0.25, 1.0, 0.0, -0.5, 4.0, 0.25 + 3.0});
+  EXPECT_EQ(e.type, "ellipse");
+  EXPECT_DOUBLE_EQ(e.delta, 0.25);
+  EXPECT_DOUBLE_EQ(e.delta_normalised, 4.0);  // 0.25 / 0.25^2
+  EXPECT_NEAR(e.centre.x(), 1.0, 1e-14);
+  EXPECT_NEAR(e.centre.y(), -2.0, 1e-14);
+  // Eigenvalues ascending: 0.25 (along x, semi-axis 2), 1 (along y, semi-axis 1).
+  EXPECT_NEAR(e.semi_axes[0], 2.0, 1e-14);
+  EXPECT_NEAR(e.semi_axes[1], 1.0, 1e-14);
+  EXPECT_NEAR(std::abs(e.axes(0, 0)), 1.0, 1e-14);
+  EXPECT_EQ(e.E[3], -0.5);
+
+  const Conic5a c = classify_conic({1, 1, 0, 0, 0, -9});
+  EXPECT_EQ(c.type, "circle");
+  EXPECT_NEAR(c.semi_axes[0], 3.0, 1e-14);
+  EXPECT_NEAR(c.semi_axes[1], 3.0, 1e-14);
+
+  // u^2 / 4 - v^2 = 1 with u = x cos a + y sin a, v = -x sin a + y cos a, a = 30 deg.
+  const double ca = std::cos(M_PI / 6), sa = std::sin(M_PI / 6);
+  const Conic5a h = classify_conic({ca * ca / 4 - sa * sa, sa * sa / 4 - ca * ca,
+                                    2 * ca * sa / 4 + 2 * sa * ca, 0, 0, -1});
+  EXPECT_EQ(h.type, "hyperbola");
+  EXPECT_LT(h.delta, 0.0);
+  EXPECT_NEAR(h.delta, -0.25, 1e-14);  // product of the eigenvalues 1/4 and -1
+  EXPECT_NEAR(h.centre.norm(), 0.0, 1e-14);
+  EXPECT_NEAR(h.semi_axes[0], 1.0, 1e-14);  // eigenvalue -1 first
+  EXPECT_NEAR(h.semi_axes[1], 2.0, 1e-14);
+  EXPECT_NEAR(std::abs(h.axes.col(1).dot(Eigen::Vector2d(ca, sa))), 1.0, 1e-14);
+
+  EXPECT_EQ(classify_conic({1, 0, 0, 0, -1, 0}).type, "parabola");
+  EXPECT_EQ(classify_conic({1, -1, 0, 0, 0, 0}).type, "line pair");
+  EXPECT_EQ(classify_conic({1, 0, 0, 0, 0, -1}).type, "parallel lines");
+  EXPECT_EQ(classify_conic({1, 1, 0, 0, 0, 0}).type, "point");
+  EXPECT_EQ(classify_conic({1, 1, 0, 0, 0, 1}).type, "empty");
+  const Conic5a w = classify_conic({0, 0, 0, 0, 0, 0});
+  EXPECT_EQ(w.type, "whole plane");
+  EXPECT_TRUE(std::isnan(w.delta_normalised));
+  // A common factor changes neither the type nor delta_normalised nor the centre.
+  const Conic5a e3 = classify_conic({-3 * 0.25, -3.0, 0.0, 1.5, -12.0, -3 * 3.25});
+  EXPECT_EQ(e3.type, "ellipse");
+  EXPECT_DOUBLE_EQ(e3.delta_normalised, e.delta_normalised);
+  EXPECT_NEAR((e3.centre - e.centre).norm(), 0.0, 1e-14);
+
+  XyzPolynomial cubic;
+  cubic.exponents = {{1, 0, 0}, {0, 0, 1}};
+  cubic.coefficients = {1.0, 2.0};
+  EXPECT_THROW(conic_coefficients(cubic), std::invalid_argument);
+}
+
+// Oracle: the generated det kernel (type2_case1_det_coefficients, an independent expansion of
+// the same determinant) against the generated conic kernel: classify_conic() of the collapsed
+// det_basis = content * F_Q agrees with conic_5a() wherever the content cos theta cos psi is not 0,
+// and conic_5a() of the Type2Locus is that of the mechanism.
+TEST(ClassifyConic, CollapsedDetAgreesWithTheConicKernel) {
+  const geometry::Mechanism m =
+      geometry::load_mechanism(test::mechanism_path("figure_b207_r300.json"));
+  const Type2Locus locus = type2_locus_case1(m);
+  const double deg = M_PI / 180;
+  int compared = 0;
+  for (double theta = -60; theta <= 60; theta += 20) {
+    for (double psi = -70; psi <= 70; psi += 35) {
+      const Eigen::Matrix3d Q = geometry::rotation_from_euler({10 * deg, theta * deg, psi * deg});
+      const Conic5a kernel = conic_5a(m, Q);
+      const Conic5a via_locus = conic_5a(locus, Q);
+      EXPECT_EQ(via_locus.type, kernel.type);
+      EXPECT_EQ(via_locus.delta, kernel.delta);
+      const Conic5a collapsed = classify_conic(conic_coefficients(locus.at_orientation(Q)));
+      EXPECT_EQ(collapsed.type, kernel.type) << theta << " " << psi;
+      EXPECT_NEAR(collapsed.delta_normalised, kernel.delta_normalised,
+                  1e-10 * std::max(1.0, std::abs(kernel.delta_normalised)));
+      EXPECT_NEAR((collapsed.centre - kernel.centre).norm(), 0.0, 1e-10);
+      // Axes follow the eigenvalue order, which a negative common factor reverses.
+      EXPECT_NEAR(collapsed.semi_axes.minCoeff(), kernel.semi_axes.minCoeff(), 1e-10);
+      EXPECT_NEAR(collapsed.semi_axes.maxCoeff(), kernel.semi_axes.maxCoeff(), 1e-10);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 35);
+  EXPECT_THROW(conic_5a(type2_locus_case2(m), Eigen::Matrix3d::Identity()),
+               std::invalid_argument);
+  EXPECT_THROW(conic_5a(test::asymmetric_mechanism(), Eigen::Matrix3d::Identity()),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace pmloci::loci

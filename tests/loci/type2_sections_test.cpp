@@ -14,7 +14,10 @@
 #include <sstream>
 #include <tuple>
 
+#include <Eigen/Dense>
+
 #include "../geometry/test_mechanisms.hpp"
+#include "geometry/actuated_line_basis.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/jacobians.hpp"
 #include "geometry/mechanism_io.hpp"
@@ -423,6 +426,143 @@ TEST(ConicTypeMap, MatchesConic5aAndTheFigures) {
   EXPECT_THROW(conic_type_map(test::asymmetric_mechanism(), {0, 1}, {}, a, b),
                std::invalid_argument);
 }
+
+#ifdef PMLOCI_TEST_HAVE_SYMBOLIC
+/// E1..E6 of det_basis at orientation Q fitted from the numeric double basis of
+/// geometry/actuated_line_basis.hpp at six points of the plane z = 0.3 (independent of the
+/// symbolic tables and of the generated kernels).
+std::array<double, 6> numeric_conic(const geometry::Mechanism& m, const Eigen::Matrix3d& Q) {
+  const double pts[6][2] = {{0, 0},       {0.05, 0},     {0, 0.05},
+                            {0.05, 0.05}, {-0.04, 0.03}, {0.03, -0.06}};
+  Eigen::Matrix<double, 6, 6> V;
+  Eigen::Matrix<double, 6, 1> d;
+  for (int k = 0; k < 6; ++k) {
+    const double x = pts[k][0], y = pts[k][1];
+    V.row(k) << x * x, y * y, x * y, x, y, 1.0;
+    const auto basis = geometry::actuated_line_basis(geometry::line_basis_legs<double>(m),
+                                                     Eigen::Vector3d(x, y, 0.3), Q);
+    Eigen::Matrix<double, 6, 6> B;
+    for (int r = 0; r < 6; ++r) {
+      B.row(r) = basis[static_cast<std::size_t>(r)].coordinates().transpose();
+    }
+    d[k] = B.determinant();
+  }
+  const Eigen::Matrix<double, 6, 1> E = V.fullPivLu().solve(d);
+  return {E[0], E[1], E[2], E[3], E[4], E[5]};
+}
+
+// Oracle: the prototype's Table 3.1 vectors are those of the family member r = 280 mm,
+// b = 120 sqrt(3) mm (to their printed 3 decimals, |b_i| = 207.846 mm): classify_conic() of its
+// derived table (symbolic derivation, pmloci derive format) agrees with conic_5a() of that member
+// (the generated conic kernel) in type, delta_normalised, centre, semi-axes and axes; the E_i are
+// proportional (the content factor).
+TEST(ClassifyConic, DerivedPrototypeTableAgreesWithTheFamilyMember) {
+  const geometry::Mechanism proto =
+      geometry::load_mechanism(test::mechanism_path("prototype_table_3_1.json"));
+  ASSERT_FALSE(proto.family.has_value());
+  const Subject s = subject("prototype", proto, ActuationCase::case1);
+  geometry::Mechanism member = proto;
+  member.family = geometry::EquilateralFamily{0.28, 0.12 * std::sqrt(3.0), 0.0, 45 * kDeg};
+  int compared = 0;
+  for (const geometry::EulerAngles e :
+       {geometry::EulerAngles{10 * kDeg, 30 * kDeg, 30 * kDeg},
+        geometry::EulerAngles{10 * kDeg, 0, 50 * kDeg}, geometry::EulerAngles{10 * kDeg, 0, 0},
+        geometry::EulerAngles{-20 * kDeg, 15 * kDeg, -25 * kDeg},
+        geometry::EulerAngles{30 * kDeg, -40 * kDeg, 10 * kDeg},
+        geometry::EulerAngles{5 * kDeg, 45 * kDeg, -60 * kDeg}}) {
+    const Eigen::Matrix3d Q = geometry::rotation_from_euler(e);
+    const Conic5a fam = conic_5a(member, Q);
+    const Conic5a table = classify_conic(conic_coefficients(s.locus.at_orientation(Q)));
+    const Conic5a via = conic_5a(s.locus, Q);
+    SCOPED_TRACE(fam.type + " at phi " + std::to_string(e.phi) + " theta " +
+                 std::to_string(e.theta) + " psi " + std::to_string(e.psi));
+    EXPECT_EQ(via.type, table.type);
+    EXPECT_EQ(via.delta_normalised, table.delta_normalised);
+    // The family member's circle (parallel platform) is an ellipse of the table: its 3-decimal
+    // vectors are equilateral only to ~1e-6, beyond the 1e-12 circle test.
+    EXPECT_EQ(table.type, fam.type == "circle" ? "ellipse" : fam.type);
+    // Tolerances 5e-5: the table's vectors have 3 decimals in mm (|b_i| 207.846 for 207.8461).
+    EXPECT_NEAR(table.delta_normalised, fam.delta_normalised,
+                5e-5 * std::max(1.0, std::abs(fam.delta_normalised)));
+    EXPECT_NEAR((table.centre - fam.centre).norm(), 0.0, 5e-5 * std::max(0.1, fam.centre.norm()));
+    // Axes in ascending order of the eigenvalues of [[E1, E3/2], [E3/2, E2]]: a negative common
+    // factor reverses it, so pair each family axis with the table's parallel one.
+    for (int c = 0; c < 2; ++c) {
+      const int t = fam.type == "circle" ? c
+                    : std::abs(table.axes.col(0).dot(fam.axes.col(c))) >
+                              std::abs(table.axes.col(1).dot(fam.axes.col(c)))
+                        ? 0
+                        : 1;
+      if (fam.type != "circle") {
+        EXPECT_NEAR(std::abs(table.axes.col(t).dot(fam.axes.col(c))), 1.0, 5e-5);
+        EXPECT_NEAR(table.semi_axes[t], fam.semi_axes[c], 5e-5 * std::max(0.1, fam.semi_axes[c]));
+      } else {
+        EXPECT_NEAR(table.semi_axes[c], fam.semi_axes[c], 5e-5 * fam.semi_axes[c]);
+      }
+    }
+    // Proportional coefficients: E_table = lambda E_family.
+    int big = 0;
+    for (int i = 1; i < 6; ++i) {
+      if (std::abs(fam.E[i]) > std::abs(fam.E[big])) big = i;
+    }
+    const double lambda = table.E[big] / fam.E[big];
+    double scale = 0.0;
+    for (int i = 0; i < 6; ++i) scale = std::max(scale, std::abs(table.E[i]));
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(table.E[i], lambda * fam.E[i], 5e-5 * scale) << i;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 6);
+}
+
+// Oracle: for a non-family mechanism (tests/geometry/test_mechanisms.hpp, asymmetric), the map of
+// its derived case-1 table against classify_conic() of E1..E6 fitted from the numeric basis
+// determinant (numeric_conic()), node by node; the sign of delta against the type (4.18).
+TEST(ConicTypeMap, NonFamilyMechanismThroughItsDerivedTable) {
+  const Subject s = subject("asymmetric", test::asymmetric_mechanism(), ActuationCase::case1);
+  std::vector<double> a, b;
+  for (int t = 0; t <= 8; ++t) a.push_back((-60 + 15 * t) * kDeg);  // theta
+  for (int t = 0; t <= 8; ++t) b.push_back((-60 + 15 * t) * kDeg);  // psi
+  const geometry::EulerAngles fixed{15 * kDeg, 0, 0};
+  const ConicTypeMap map = conic_type_map(s.locus, {1, 2}, fixed, a, b);
+  ASSERT_EQ(map.type.size(), 81u);
+  std::map<std::string, int> count;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const std::size_t n = i * b.size() + j;
+      const Eigen::Matrix3d Q = geometry::rotation_from_euler({fixed.phi, a[i], b[j]});
+      const Conic5a numeric = classify_conic(numeric_conic(s.mechanism, Q));
+      EXPECT_EQ(map.type[n], numeric.type) << "theta " << a[i] << " psi " << b[j];
+      EXPECT_NEAR(map.delta_normalised[n], numeric.delta_normalised,
+                  1e-6 * std::max(1.0, std::abs(numeric.delta_normalised)));
+      EXPECT_EQ(map.delta[n], conic_5a(s.locus, Q).delta);
+      if (map.type[n] == "ellipse" || map.type[n] == "circle") {
+        EXPECT_GT(map.delta[n], 0);
+      }
+      if (map.type[n] == "hyperbola") {
+        EXPECT_LT(map.delta[n], 0);
+      }
+      ++count[map.type[n]];
+    }
+  }
+  for (const auto& [type, k] : count) std::cout << "asymmetric map: " << type << " " << k << "\n";
+  EXPECT_EQ(map.csv(true).substr(0, map.csv(true).find('\n')),
+            "theta[deg],psi[deg],delta_normalised,delta,type");
+  // The mechanism overload needs the family; the Type2Locus overload needs case 1.
+  EXPECT_THROW(conic_type_map(s.mechanism, {1, 2}, fixed, a, b), std::invalid_argument);
+  const Subject s2 = subject("asymmetric", test::asymmetric_mechanism(), ActuationCase::case2);
+  EXPECT_THROW(conic_type_map(s2.locus, {1, 2}, fixed, a, b), std::invalid_argument);
+  // Platform plane vertical (psi = 90 deg): the table keeps the content factor cos psi explicit in
+  // its terms, so the rounded cos(pi/2) ~ 6e-17 scales them alike and the conic factor is still
+  // classified, continuous with psi = 90 deg - 1e-6 rad.
+  const Conic5a vertical =
+      conic_5a(s.locus, geometry::rotation_from_euler({fixed.phi, 20 * kDeg, M_PI / 2}));
+  const Conic5a near =
+      conic_5a(s.locus, geometry::rotation_from_euler({fixed.phi, 20 * kDeg, M_PI / 2 - 1e-6}));
+  EXPECT_EQ(vertical.type, near.type);
+  EXPECT_NEAR(vertical.delta_normalised, near.delta_normalised,
+              1e-4 * std::max(1.0, std::abs(near.delta_normalised)));
+}
+#endif
 
 // Oracle: the factorisation det(A1) = const * Q_zz * F_Q (README): at theta = 90 deg or
 // psi = 90 deg Q_zz = 0 and the whole space is singular, which the sections report.
