@@ -39,6 +39,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/derive.hpp"
 #include "cli/mesh_export.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/jacobians.hpp"
@@ -59,10 +60,6 @@
 #include "plotting/surface3d_figure.hpp"
 #include "plotting/surface_figure.hpp"
 #include "plotting/top_view_figure.hpp"
-#include "symbolic/emit_cpp.hpp"
-#include "symbolic/ginac_bridge.hpp"
-#include "symbolic/locus_table.hpp"
-#include "symbolic/type2_derivation.hpp"
 
 namespace pmloci::cli {
 
@@ -196,7 +193,6 @@ std::string table(const Context& context, const std::vector<AnalysisRow>& rows,
 namespace ex = pmloci::geometry::exact;
 namespace lc = pmloci::loci;
 namespace pl = pmloci::plotting;
-namespace sym = pmloci::symbolic;
 
 /// A reachable pose of the list, classified exactly and offered to the figures.
 struct SamplePose {
@@ -334,61 +330,16 @@ Loci load_or_derive_loci(const g::Mechanism& m, const std::string& mechanism_pat
     if (loci.files.empty()) loci.note = "the generated family files were not found";
     return loci;
   }
-  std::vector<sym::SymbolicLeg> legs;
+  DerivedLoci derived;
   try {
-    legs = sym::mechanism_legs(m);
+    derived = derive_loci_files(m, mechanism_path, dir, "analyze");
   } catch (const std::invalid_argument& e) {
     loci.note = std::string("no Type II loci: ") + e.what();
     return loci;
   }
-  const auto start = std::chrono::steady_clock::now();
-  const std::string stem = fs::path(mechanism_path).stem().string();
-  Json tables;
-  tables["pmloci_version"] = PMLOCI_VERSION;
-  tables["command"] = "analyze";
-  tables["mechanism"] = {{"path", mechanism_path}, {"name", m.name}, {"source", m.source}};
-  tables["units"] = {{"length", "m"}, {"angle", "rad"}};
-  tables["euler"] = "standard (1.1) Q = Rz(phi) Rx(theta) Ry(psi); variables cphi = cos(phi), ...";
-  std::vector<sym::KernelSpec> kernels;
-  std::ostringstream tex, txt;
-  tex << "% Type II loci of " << m.name << " (pmloci analyze). Lengths in m.\n";
-  txt << "# Type II loci of " << m.name << " (pmloci analyze). Lengths in m; cphi = cos(phi) ...\n";
-  for (auto c : {sym::ActuationCase::case1, sym::ActuationCase::case2}) {
-    const int n = static_cast<int>(c);
-    const sym::Polynomial d = sym::type2_determinant(legs, c);
-    const lc::LocusTable table = sym::make_locus_table(d, c);
-    (n == 1 ? loci.case1 : loci.case2) = lc::Type2Locus::from_table(table);
-    Json cj = sym::locus_table_json(table);
-    cj["meaning"] = n == 1 ? "det of the line basis of (theta_i2, theta_i3); det(A1) = this * "
-                             "prod_i (-sin Dtheta_i3 / rho_i)"
-                           : "det(A2) of (theta_i1, Dtheta_i3) (eq. (4.38))";
-    const std::vector<sym::Var> mains = {sym::Var::x, sym::Var::y, sym::Var::z};
-    cj["degree"] = {{"x", d.degree(sym::Var::x)}, {"y", d.degree(sym::Var::y)},
-                    {"z", d.degree(sym::Var::z)}, {"total", d.total_degree(mains)}};
-    tables["case" + std::to_string(n)] = cj;
-    kernels.push_back({"type2_case" + std::to_string(n) + "_det",
-                       std::string(cj["meaning"]) + ".\nMechanism: " + m.name + ".",
-                       d,
-                       {sym::Var::cphi, sym::Var::sphi, sym::Var::ctheta, sym::Var::stheta,
-                        sym::Var::cpsi, sym::Var::spsi},
-                       n == 1 ? std::vector<sym::Var>{sym::Var::x, sym::Var::y} : mains});
-    tex << "% case " << n << "\n\\[ \\det_{" << n << "} = " << sym::to_latex(d) << " \\]\n";
-    txt << "det_case" << n << " := " << sym::to_cas_text(d) << ";\n";
-  }
-  tables["derivation_seconds"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string header = sym::emit_cpp_header(
-      "pmloci analyze " + fs::path(mechanism_path).filename().string(),
-      "Monsarrat (2001), eqs. (4.5), (4.30)", "pmloci_derived", kernels);
-  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> outputs = {
-      {stem + "_type2.gen.hpp", {header, "C++ kernels template <class Scalar>"}},
-      {stem + "_type2.tex", {tex.str(), "LaTeX of the loci"}},
-      {stem + "_type2.txt", {txt.str(), "text for Maple, Mathematica, SymPy"}},
-      {stem + ".loci.json", {tables.dump(1) + "\n", "exact coefficient tables of both cases"}}};
-  for (const auto& [name, content] : outputs) {
-    write_file_atomically((fs::path(dir) / name).string(), content.first);
-    loci.files.emplace_back(name, content.second);
-  }
+  loci.case1 = lc::Type2Locus::from_table(derived.case1);
+  loci.case2 = lc::Type2Locus::from_table(derived.case2);
+  loci.files = derived.files;
   loci.source = "derived exactly from the mechanism file's rationals (as pmloci derive)";
   return loci;
 }

@@ -17,6 +17,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/derive.hpp"
 #include "geometry/mechanism_io.hpp"
 #include "symbolic/emit_cpp.hpp"
 #include "symbolic/ginac_bridge.hpp"
@@ -65,8 +66,7 @@ void run(const Options& o) {
       throw usage_error(e.what());
     }
   }();
-  const std::string canonical = geometry::mechanism_to_json(m, geometry::Units{});
-  const std::string print = fingerprint(canonical);
+  const std::string print = mechanism_fingerprint(m);
   const std::filesystem::path dir(o.out);
   const std::string stem = file_stem(o.mechanism);
   const std::filesystem::path json_path = dir / (stem + ".loci.json");
@@ -87,25 +87,46 @@ void run(const Options& o) {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw usage_error("--out: cannot create directory \"" + o.out + "\": " + ec.message());
 
+  const DerivedLoci d = derive_loci_files(m, o.mechanism, o.out, "derive");
+  std::cout << "pmloci derive: " << m.name << ": both cases derived in " << d.seconds
+            << " s; wrote " << json_path.string() << " and " << stem << "_type2.{gen.hpp,tex,txt}\n";
+}
+
+}  // namespace
+
+std::string mechanism_fingerprint(const geometry::Mechanism& m) {
+  return fingerprint(geometry::mechanism_to_json(m, geometry::Units{}));
+}
+
+DerivedLoci derive_loci_files(const geometry::Mechanism& m, const std::string& mechanism_path,
+                              const std::string& out_dir, const std::string& command) {
+  DerivedLoci result;
+  result.fingerprint = mechanism_fingerprint(m);
+  const std::string& print = result.fingerprint;
+  const std::filesystem::path dir(out_dir);
+  const std::string stem = file_stem(mechanism_path);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<sym::SymbolicLeg> legs = sym::mechanism_legs(m);
   Json out;
   out["pmloci_version"] = PMLOCI_VERSION;
-  out["command"] = "derive";
-  out["mechanism"] = {{"path", o.mechanism}, {"name", m.name}, {"source", m.source}};
+  out["command"] = command;
+  out["mechanism"] = {{"path", mechanism_path}, {"name", m.name}, {"source", m.source}};
   out["mechanism_fingerprint"] = print;
   out["units"] = {{"length", "m"}, {"angle", "rad"}};
   out["euler"] = "standard (1.1) Q = Rz(phi) Rx(theta) Ry(psi); variables cphi = cos(phi), ...";
   std::vector<sym::KernelSpec> kernels;
   std::ostringstream tex, txt;
-  tex << "% Type II loci of " << m.name << " (pmloci derive). Lengths in m.\n";
-  txt << "# Type II loci of " << m.name << " (pmloci derive). Lengths in m; cphi = cos(phi) ...\n";
+  tex << "% Type II loci of " << m.name << " (pmloci " << command << "). Lengths in m.\n";
+  txt << "# Type II loci of " << m.name << " (pmloci " << command
+      << "). Lengths in m; cphi = cos(phi) ...\n";
   for (auto c : {sym::ActuationCase::case1, sym::ActuationCase::case2}) {
     const int n = static_cast<int>(c);
     const sym::Polynomial d = sym::type2_determinant(legs, c);
     const std::vector<sym::Var> mains = {sym::Var::x, sym::Var::y, sym::Var::z};
     const sym::ContentSplit split = sym::split_content(d, mains);
-    Json cj = sym::locus_table_json(sym::make_locus_table(d, c));
+    loci::LocusTable table = sym::make_locus_table(d, c);
+    Json cj = sym::locus_table_json(table);
+    (n == 1 ? result.case1 : result.case2) = std::move(table);
     cj["meaning"] = n == 1 ? "det of the line basis of (theta_i2, theta_i3); det(A1) = this * "
                              "prod_i (-sin Dtheta_i3 / rho_i)"
                            : "det(A2) of (theta_i1, Dtheta_i3) (eq. (4.38))";
@@ -125,22 +146,24 @@ void run(const Options& o) {
     tex << "% case " << n << "\n\\[ \\det_{" << n << "} = " << sym::to_latex(d) << " \\]\n";
     txt << "det_case" << n << " := " << sym::to_cas_text(d) << ";\n";
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out["derivation_seconds"] = seconds;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out["derivation_seconds"] = result.seconds;
   const std::string header = sym::emit_cpp_header(
-      "pmloci derive " + std::filesystem::path(o.mechanism).filename().string(),
+      "pmloci " + command + " " + std::filesystem::path(mechanism_path).filename().string(),
       "Monsarrat (2001), eqs. (4.5), (4.30); mechanism fingerprint " + print,
       "pmloci_derived", kernels);
-  write_file_atomically((dir / (stem + "_type2.gen.hpp")).string(), header);
-  write_file_atomically((dir / (stem + "_type2.tex")).string(), tex.str());
-  write_file_atomically((dir / (stem + "_type2.txt")).string(), txt.str());
-  write_file_atomically(json_path.string(), out.dump(1) + "\n");
-  std::cout << "pmloci derive: " << m.name << ": both cases derived in " << seconds << " s; wrote "
-            << json_path.string() << " and " << stem << "_type2.{gen.hpp,tex,txt}\n";
+  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> outputs = {
+      {stem + "_type2.gen.hpp", {header, "C++ kernels template <class Scalar>"}},
+      {stem + "_type2.tex", {tex.str(), "LaTeX of the loci"}},
+      {stem + "_type2.txt", {txt.str(), "text for Maple, Mathematica, SymPy"}},
+      {stem + ".loci.json", {out.dump(1) + "\n", "exact coefficient tables of both cases, "
+                                                  "factorisation, fingerprint"}}};
+  for (const auto& [name, content] : outputs) {
+    write_file_atomically((dir / name).string(), content.first);
+    result.files.emplace_back(name, content.second);
+  }
+  return result;
 }
-
-}  // namespace
 
 void add_derive_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
