@@ -18,6 +18,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "loci/design_sweep.hpp"
+#include "plotting/surface_figure.hpp"
 
 namespace pmloci::cli {
 
@@ -34,6 +35,7 @@ struct SweepOptions {
   std::string out;
   std::string resolution;
   std::string range;  ///< first:last of the flattened grid; empty = all
+  std::string figure;  ///< directory of the V(alpha1, r) figure; empty = none
   unsigned threads = 0;
   CommonOptions common;
 };
@@ -113,6 +115,18 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
     last = static_cast<std::size_t>(b);
   }
 
+  if (!o.figure.empty()) {
+    if (spec.alpha2.size() != 1 || spec.alpha1.size() < 2 || spec.r.size() < 2 || first != 0 ||
+        last != total) {
+      throw usage_error("--figure: needs one alpha2, at least 2 values of --alpha1 and of --r, and "
+                        "the whole grid (no --range)");
+    }
+    std::error_code ec;
+    if (std::filesystem::exists(o.figure, ec) && !std::filesystem::is_directory(o.figure, ec)) {
+      throw usage_error("--figure: \"" + o.figure + "\" exists and is not a directory; expected "
+                        "a directory (created if missing)");
+    }
+  }
   g_cancel.store(false);
   auto* previous = std::signal(SIGINT, on_sigint);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -177,6 +191,33 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
     text = j.dump(2) + "\n";
   }
   write_file_atomically(o.out, text);
+  if (!o.figure.empty() && backend.writes_output) {
+    // V(alpha1, r) as Figs. 3.3 (V1) and 3.7 (V2): surface and heat map, maximum marked.
+    plotting::SurfaceGrid grid;
+    for (double a : spec.alpha1) grid.u.push_back(out_angle(a, u));
+    for (double r : spec.r) grid.v.push_back(out_length(r, u));
+    grid.values.resize(static_cast<Eigen::Index>(spec.alpha1.size()),
+                       static_cast<Eigen::Index>(spec.r.size()));
+    for (const loci::SweepEntry& e : res.entries) {
+      const std::size_t i = (e.index / spec.r.size()) % spec.alpha1.size(), j = e.index % spec.r.size();
+      grid.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = e.volume * vf;
+    }
+    grid.u_label = "alpha_1";
+    grid.u_unit = ang;
+    grid.v_label = "r";
+    grid.v_unit = len;
+    grid.value_label = loci::to_string(spec.volume);
+    grid.value_unit = vunit;
+    std::error_code ec;
+    std::filesystem::create_directories(o.figure, ec);
+    if (ec) throw runtime_failure("--figure: cannot create directory \"" + o.figure + "\": " + ec.message());
+    const std::string stem = std::string("sweep_") + loci::to_string(spec.volume);
+    const plotting::SurfaceFigure f = plotting::plot_surface(
+        grid, o.figure, stem,
+        context.mechanism.name + ": " + loci::to_string(spec.volume) + "(alpha_1, r), alpha_2 = " +
+            csv_number(out_angle(spec.alpha2[0], u)) + " " + ang);
+    std::cout << "pmloci sweep: figure " << f.svg << ", " << f.png << "\n";
+  }
   std::cout << "pmloci sweep: " << res.entries.size() << " designs";
   if (best >= 0) {
     const loci::SweepEntry& e = res.entries[static_cast<std::size_t>(best)];
@@ -206,6 +247,8 @@ void add_sweep_command(CLI::App& app, const SweepBackend& backend) {
   sub->add_option("--resolution", o->resolution, "n_polar,n_azimuth for v1 (91,61), n_phi,n_z for v2 (61,150)");
   sub->add_option("--range", o->range, "first:last: compute only this index range of the flattened grid");
   sub->add_option("--threads", o->threads, "Worker threads (default 0 = all cores)");
+  sub->add_option("--figure", o->figure,
+                  "Directory for the figure V(alpha1, r) (Figs. 3.3, 3.7): one alpha2, whole grid");
   add_model_options(*sub, o->common);
   sub->callback([o, backend] { run(*o, backend); });
 }

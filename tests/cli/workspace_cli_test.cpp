@@ -223,3 +223,55 @@ TEST(SweepCli, SigintCancelsAndWritesNothing) {
 }
 
 }  // namespace
+
+// The V1(alpha1, r) figure of a sweep (Figs. 3.3, 3.7): the data file holds exactly the volumes
+// of the CSV (oracle: the sweep's own output), the SVG and PNG exist, and misuse exits 2.
+TEST(SweepCli, FigureHoldsTheSweptVolumes) {
+  TempDir dir;
+  const std::string csv = (dir.path() / "s.csv").string();
+  const fs::path fig = dir.path() / "fig";
+  const RunResult r = run_cli({"sweep", kOptimum1, "--alpha1", "30:50:3", "--r", "460:520:3",
+                               "--resolution", "19,13", "--out", csv, "--figure", fig.string()},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(fig / "sweep_v1.svg"));
+  ASSERT_TRUE(fs::exists(fig / "sweep_v1.png"));
+  EXPECT_GT(fs::file_size(fig / "sweep_v1.png"), 10000u);
+  const std::string svg = read_text(fig / "sweep_v1.svg");
+  EXPECT_NE(svg.find("alpha"), std::string::npos);
+  std::vector<double> volumes;
+  {
+    std::istringstream lines(read_text(csv));
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      volumes.push_back(std::stod(f[5]));
+    }
+  }
+  ASSERT_EQ(volumes.size(), 9u);
+  std::vector<double> plotted;
+  {
+    std::istringstream lines(read_text(fig / "sweep_v1.dat"));
+    std::string line;
+    while (std::getline(lines, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream ss(line);
+      double a = 0, rr = 0, v = 0;
+      if (ss >> a >> rr >> v) plotted.push_back(v);
+    }
+  }
+  ASSERT_GE(plotted.size(), 9u);
+  for (double v : volumes) {
+    bool found = false;
+    for (double p : plotted) found = found || std::abs(p - v) <= 1e-5 * std::abs(v);  // 6 digits in the data file
+    EXPECT_TRUE(found) << "volume " << v << " not in the figure data";
+  }
+  const RunResult bad = run_cli({"sweep", kOptimum1, "--alpha1", "30:50:3", "--r", "460:520:3",
+                                 "--alpha2", "0:10:2", "--out", csv, "--figure", fig.string()},
+                                dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--figure"), std::string::npos) << bad.err;
+}
