@@ -113,9 +113,10 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
   w.active.assign(nrays, ConstraintKind::none);
   w.intervals.assign(nrays, 0);
 
-  auto member = [&](const Eigen::Vector3d& p, const ConstraintSet& s, ConstraintKind* first) {
+  const ConstraintChecker full(m, Q, set), marched(m, Q, marched_part(set));
+  auto member = [&](const Eigen::Vector3d& p, const ConstraintChecker& s, ConstraintKind* first) {
     ++w.evaluations;
-    return satisfies_constraints(m, geometry::Pose{p, Q}, s, first);
+    return s(p, first);
   };
   // (3.10) is constant at constant orientation.
   if (set.enabled(ConstraintKind::rotation_sign) && !(standard_phi(Q) > 0.0)) return w;
@@ -124,7 +125,7 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
   const auto box = leg_length_bounding_box(m, Q, set);
   if (o.centre) {
     w.centre = *o.centre;
-    if (!member(w.centre, set, nullptr)) return w;
+    if (!member(w.centre, full, nullptr)) return w;
   } else {
     if ((box[0].array() >= box[1].array()).any()) return w;
     std::vector<Eigen::Vector3d> feasible;
@@ -134,7 +135,7 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
         for (int c = 0; c < n; ++c) {
           const Eigen::Vector3d f((a + 0.5) / n, (b + 0.5) / n, (c + 0.5) / n);
           const Eigen::Vector3d p = box[0] + f.cwiseProduct(box[1] - box[0]);
-          if (member(p, set, nullptr)) feasible.push_back(p);
+          if (member(p, full, nullptr)) feasible.push_back(p);
         }
       }
     }
@@ -142,7 +143,7 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& p : feasible) mean += p;
     mean /= static_cast<double>(feasible.size());
-    if (member(mean, set, nullptr)) {
+    if (member(mean, full, nullptr)) {
       w.centre = mean;
     } else {
       w.centre = *std::min_element(feasible.begin(), feasible.end(),
@@ -157,12 +158,11 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
   const double R_cyl = set.enabled(ConstraintKind::singular_cylinder)
                            ? singular_cylinder_radius(m, set, standard_phi(Q))
                            : kInf;
-  const ConstraintSet marched = marched_part(set);
-  const bool march = any_on(marched);
+  const bool march = any_on(marched_part(set));
   const Eigen::Vector3d c = w.centre;
 
   // Bisects [t_in, t_out] (inside, outside) to the tolerance; returns (t, kind outside).
-  auto bisect = [&](double t_in, double t_out, const Eigen::Vector3d& d, const ConstraintSet& s,
+  auto bisect = [&](double t_in, double t_out, const Eigen::Vector3d& d, const ConstraintChecker& s,
                     bool in_to_out, ConstraintKind k_out) {
     ConstraintKind kind = k_out;
     while (std::abs(t_out - t_in) > o.tolerance) {
@@ -252,12 +252,12 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
     for (int k = 1;; ++k) {
       const double t = std::min(k * o.march_step, end);
       ConstraintKind kind = ConstraintKind::none;
-      const bool in = t >= end ? false : member(c + t * d, set, &kind);
+      const bool in = t >= end ? false : member(c + t * d, full, &kind);
       if (t >= end && inside) {
         // The convex exit closes the last interval exactly; check the non-convex part just before.
         ConstraintKind k2;
         const double t_last = end * (1.0 - 1e-12);
-        if (member(c + t_last * d, set, &k2)) {
+        if (member(c + t_last * d, full, &k2)) {
           r3 += end * end * end - start * start * start;
           ++count;
           if (r_first < 0) {
@@ -269,7 +269,7 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
         kind = k2;
       }
       if (inside && !in) {
-        const auto hit = bisect(t_prev, std::min(t, end), d, set, true, kind);
+        const auto hit = bisect(t_prev, std::min(t, end), d, full, true, kind);
         r3 += hit.first * hit.first * hit.first - start * start * start;
         ++count;
         if (r_first < 0) {
@@ -278,7 +278,7 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
         }
         inside = false;
       } else if (!inside && in) {
-        start = bisect(t, t_prev, d, set, true, kind).first;
+        start = bisect(t, t_prev, d, full, true, kind).first;
         inside = true;
       }
       if (t >= end) break;
@@ -345,16 +345,17 @@ MonteCarloVolume monte_carlo_volume(const geometry::Mechanism& m, const Eigen::M
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::int64_t visible = 0;
+  const ConstraintChecker inside(m, Q, set);
   for (std::int64_t k = 0; k < samples; ++k) {
     const Eigen::Vector3d f(u(rng), u(rng), u(rng));
     const Eigen::Vector3d p = box[0] + f.cwiseProduct(box[1] - box[0]);
-    if (!satisfies_constraints(m, geometry::Pose{p, Q}, set)) continue;
+    if (!inside(p)) continue;
     ++mc.inside;
     const double len = (p - centre).norm();
     const int steps = static_cast<int>(std::ceil(len / visibility_step));
     bool seen = true;
     for (int s = 1; s < steps && seen; ++s) {
-      seen = satisfies_constraints(m, geometry::Pose{centre + (p - centre) * (double(s) / steps), Q}, set);
+      seen = inside(centre + (p - centre) * (double(s) / steps));
     }
     if (seen) ++visible;
   }

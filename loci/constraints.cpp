@@ -40,8 +40,10 @@ struct LegPoints {
   Eigen::Vector3d P1, P2, P3, P5, n2, n3, s;
 };
 
-void leg_points(const geometry::Leg& leg, const geometry::Pose& pose, bool points, LegPoints& k) {
-  k.P5 = pose.p + pose.Q * leg.platform;
+/// @param qb Q b_i [m], so that P_i5 = p + Q b_i.
+void leg_points(const geometry::Leg& leg, const Eigen::Vector3d& p, const Eigen::Vector3d& qb,
+                bool points, LegPoints& k) {
+  k.P5 = p + qb;
   k.s = k.P5 - leg.base;
   const Eigen::Vector3d& s = k.s;
   const double m2 = s.squaredNorm(), M = std::sqrt(m2);
@@ -62,8 +64,8 @@ void leg_points(const geometry::Leg& leg, const geometry::Pose& pose, bool point
     return;
   }
   const double s1 = -s.x() / rho, c1 = s.y() / rho;  // (2.6)-(2.7)
-  const double cd = std::fmax(-1.0, std::fmin(1.0, cos_delta));
-  const double sd = std::sqrt(std::fmax(0.0, 1.0 - cd * cd));  // (2.10)
+  const double cd = std::clamp(cos_delta, -1.0, 1.0);
+  const double sd = std::sqrt(std::max(0.0, 1.0 - cd * cd));  // (2.10)
   const double a = l1 * cd + l5, c = l1 * sd;
   // (2.14): cos and sin of theta_i2 up to the common positive factor 1 / |s|^2 ... normalised.
   const double c2 = (a * rho + c * s.z()) / m2, s2 = (-c * rho + a * s.z()) / m2;
@@ -130,20 +132,11 @@ double cone_margin(const geometry::Leg& leg, const Eigen::Vector3d& n3, const Ei
   return leg.cone_half_angle - std::acos(c);
 }
 
-/// cos(beta) of a leg, cached per thread for the last beta seen (the hot path meets one beta).
-double cos_beta(double beta) {
-  thread_local double last_beta = 0.0, last_cos = 1.0;
-  if (beta != last_beta) {
-    last_beta = beta;
-    last_cos = std::cos(beta);
-  }
-  return last_cos;
-}
-
 /// (3.4) violated, decided without acos: angle > beta iff cos(angle) < cos(beta) on [0, pi].
 /// Both evaluate_constraints() and satisfies_constraints() decide with this test.
-bool cone_violated(const geometry::Leg& leg, const Eigen::Vector3d& n3, const Eigen::Matrix3d& Q) {
-  return -(Q * leg.cone_axis).dot(n3) < cos_beta(leg.cone_half_angle);
+/// @param axis Q j'_i (the cone axis of (3.6) is -Q j'_i); @param cosb cos(beta_i).
+bool cone_violated(const Eigen::Vector3d& axis, double cosb, const Eigen::Vector3d& n3) {
+  return -axis.dot(n3) < cosb;
 }
 
 }  // namespace
@@ -218,7 +211,10 @@ double singular_cylinder_radius(const geometry::Mechanism& m, const ConstraintSe
 double det_j_sign(const geometry::Mechanism& m, const geometry::Pose& pose) {
   PMLOCI_CHECK_ARG(m.actuated_count() == 6, "needs 6 actuated joints, the mechanism has " << m.actuated_count());
   std::vector<LegPoints> legs(m.legs.size());
-  for (std::size_t i = 0; i < m.legs.size(); ++i) leg_points(m.legs[i], pose, true, legs[i]);
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    const Eigen::Vector3d qb = pose.Q * m.legs[i].platform;
+    leg_points(m.legs[i], pose.p, qb, true, legs[i]);
+  }
   double det = 0.0;
   if (!det_j_from_points(m, pose, legs.data(), det) || !std::isfinite(det)) return 0.0;
   return det > 0.0 ? 1.0 : (det < 0.0 ? -1.0 : 0.0);
@@ -271,7 +267,8 @@ ConstraintReport evaluate_constraints(const geometry::Mechanism& m, const geomet
   // Leg lengths and IK: the joint points exist only for legs that reach.
   std::vector<LegPoints> legs(n);
   for (std::size_t i = 0; i < n; ++i) {
-    leg_points(m.legs[i], pose, true, legs[i]);
+    const Eigen::Vector3d qb = pose.Q * m.legs[i].platform;
+    leg_points(m.legs[i], pose.p, qb, true, legs[i]);
     const bool reach = legs[i].status == geometry::LegStatus::ok ||
                        legs[i].status == geometry::LegStatus::above_base;
     if (set.enabled(ConstraintKind::leg_length)) {
@@ -286,7 +283,8 @@ ConstraintReport evaluate_constraints(const geometry::Mechanism& m, const geomet
     for (std::size_t i = 0; i < n; ++i) {
       if (!solved(i)) continue;
       record(ConstraintKind::cone, cone_margin(m.legs[i], legs[i].n3, pose.Q), static_cast<int>(i));
-      cone_violation = cone_violation || cone_violated(m.legs[i], legs[i].n3, pose.Q);
+      cone_violation = cone_violation || cone_violated(pose.Q * m.legs[i].cone_axis,
+                                                       std::cos(m.legs[i].cone_half_angle), legs[i].n3);
     }
   }
   if (set.enabled(ConstraintKind::interference)) {
@@ -330,39 +328,55 @@ ConstraintReport evaluate_constraints(const geometry::Mechanism& m, const geomet
   return rep;
 }
 
-bool satisfies_constraints(const geometry::Mechanism& m, const geometry::Pose& pose,
-                           const ConstraintSet& set, ConstraintKind* first) {
+ConstraintChecker::ConstraintChecker(const geometry::Mechanism& m, const Eigen::Matrix3d& Q,
+                                     const ConstraintSet& set)
+    : m_(&m), Q_(Q), set_(set), n_(m.legs.size()) {
+  PMLOCI_CHECK_ARG(n_ <= kMaxLegs, "at most " << kMaxLegs << " legs, got " << n_);
+  PMLOCI_CHECK_ARG(!set.enabled(ConstraintKind::det_j_sign) || m.actuated_count() == 6,
+                   "det_j_sign needs 6 actuated joints, the mechanism has " << m.actuated_count());
+  need_points_ = set.enabled(ConstraintKind::cone) || set.enabled(ConstraintKind::interference) ||
+                 set.enabled(ConstraintKind::det_j_sign);
+  const bool need_phi =
+      set.enabled(ConstraintKind::rotation_sign) || set.enabled(ConstraintKind::singular_cylinder);
+  const double phi = need_phi ? standard_phi(Q) : 0.0;
+  rotation_fails_ = set.enabled(ConstraintKind::rotation_sign) && !(phi > 0.0);
+  if (set.enabled(ConstraintKind::singular_cylinder)) cylinder_radius_ = singular_cylinder_radius(m, set, phi);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const geometry::Leg& leg = m.legs[i];
+    LegData& d = legs_[i];
+    d.qb = Q * leg.platform;
+    d.cone_axis = Q * leg.cone_axis;
+    d.cos_beta = std::cos(leg.cone_half_angle);
+    // |P2P3| = l1 (the parallel bar), |P3P5| = l5 - l2, |P1P5| = l5 (inverse_kinematics.hpp).
+    d.half = {0.5 * leg.l1, 0.5 * (leg.l5 - leg.l2), 0.5 * leg.l5};
+  }
+}
+
+bool ConstraintChecker::operator()(const Eigen::Vector3d& p, ConstraintKind* first) const {
   auto fail = [&](ConstraintKind k) {
     if (first != nullptr) *first = k;
     return false;
   };
   if (first != nullptr) *first = ConstraintKind::none;
-  if (set.enabled(ConstraintKind::z_floor) && !(pose.p.z() > 0.0)) return fail(ConstraintKind::z_floor);
-  const bool need_phi =
-      set.enabled(ConstraintKind::rotation_sign) || set.enabled(ConstraintKind::singular_cylinder);
-  const double phi = need_phi ? standard_phi(pose.Q) : 0.0;
-  if (set.enabled(ConstraintKind::rotation_sign) && !(phi > 0.0)) return fail(ConstraintKind::rotation_sign);
-  if (set.enabled(ConstraintKind::singular_cylinder) &&
-      !(singular_cylinder_radius(m, set, phi) - pose.p.head<2>().norm() > 0.0)) {
+  const ConstraintSet& set = set_;
+  if (set.enabled(ConstraintKind::z_floor) && !(p.z() > 0.0)) return fail(ConstraintKind::z_floor);
+  if (rotation_fails_) return fail(ConstraintKind::rotation_sign);
+  if (set.enabled(ConstraintKind::singular_cylinder) && !(cylinder_radius_ - p.head<2>().norm() > 0.0)) {
     return fail(ConstraintKind::singular_cylinder);
   }
-  const std::size_t n = m.legs.size();
-  constexpr std::size_t kMaxLegs = 6;
-  PMLOCI_CHECK_ARG(n <= kMaxLegs, "at most " << kMaxLegs << " legs, got " << n);
+  const geometry::Mechanism& m = *m_;
   std::array<LegPoints, kMaxLegs> legs;
-  const bool need_points = set.enabled(ConstraintKind::cone) || set.enabled(ConstraintKind::interference) ||
-                           set.enabled(ConstraintKind::det_j_sign);
-  if (set.enabled(ConstraintKind::leg_length) || need_points) {
-    for (std::size_t i = 0; i < n; ++i) {
+  if (set.enabled(ConstraintKind::leg_length) || need_points_) {
+    for (std::size_t i = 0; i < n_; ++i) {
       LegPoints& k = legs[i];
-      leg_points(m.legs[i], pose, need_points, k);
+      leg_points(m.legs[i], p, legs_[i].qb, need_points_, k);
       if (set.enabled(ConstraintKind::leg_length) &&
           (k.margin < 0.0 || k.status == geometry::LegStatus::too_short ||
            k.status == geometry::LegStatus::too_long)) {
         return fail(ConstraintKind::leg_length);
       }
       if (k.status == geometry::LegStatus::ok && set.enabled(ConstraintKind::cone) &&
-          cone_violated(m.legs[i], k.n3, pose.Q)) {
+          cone_violated(legs_[i].cone_axis, legs_[i].cos_beta, k.n3)) {
         return fail(ConstraintKind::cone);
       }
     }
@@ -371,21 +385,17 @@ bool satisfies_constraints(const geometry::Mechanism& m, const geometry::Pose& p
     const double D = m.link_diameter;
     // Bounding spheres of the segments P2P3, P3P5 (leg i) and P1P5 (leg j): cheap exact reject.
     std::array<std::array<Eigen::Vector3d, 3>, kMaxLegs> mid;
-    std::array<std::array<double, 3>, kMaxLegs> half{};
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n_; ++i) {
       const LegPoints& k = legs[i];
       if (k.status != geometry::LegStatus::ok) continue;
       mid[i] = {0.5 * (k.P2 + k.P3), 0.5 * (k.P3 + k.P5), 0.5 * (k.P1 + k.P5)};
-      // |P2P3| = l1 (the parallel bar), |P3P5| = l5 - l2, |P1P5| = l5 (inverse_kinematics.hpp).
-      const geometry::Leg& leg = m.legs[i];
-      half[i] = {0.5 * leg.l1, 0.5 * (leg.l5 - leg.l2), 0.5 * leg.l5};
     }
-    auto near = [&](std::size_t i, int si, std::size_t j) {
-      const double reach = half[i][static_cast<std::size_t>(si)] + half[j][2] + D;
-      return (mid[i][static_cast<std::size_t>(si)] - mid[j][2]).squaredNorm() <= reach * reach;
+    auto near = [&](std::size_t i, std::size_t si, std::size_t j) {
+      const double reach = legs_[i].half[si] + legs_[j].half[2] + D;
+      return (mid[i][si] - mid[j][2]).squaredNorm() <= reach * reach;
     };
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (std::size_t j = 0; j < n_; ++j) {
         if (i == j || legs[i].status != geometry::LegStatus::ok ||
             legs[j].status != geometry::LegStatus::ok) {
           continue;
@@ -401,15 +411,18 @@ bool satisfies_constraints(const geometry::Mechanism& m, const geometry::Pose& p
     }
   }
   if (set.enabled(ConstraintKind::det_j_sign)) {
-    PMLOCI_CHECK_ARG(m.actuated_count() == 6, "det_j_sign needs 6 actuated joints, the mechanism has "
-                                                  << m.actuated_count());
     double det = 0.0;
-    if (det_j_from_points(m, pose, legs.data(), det) &&
+    if (det_j_from_points(m, geometry::Pose{p, Q_}, legs.data(), det) &&
         !(std::isfinite(det) && set.det_j_reference_sign * det > 0.0)) {
       return fail(ConstraintKind::det_j_sign);
     }
   }
   return true;
+}
+
+bool satisfies_constraints(const geometry::Mechanism& m, const geometry::Pose& pose,
+                           const ConstraintSet& set, ConstraintKind* first) {
+  return ConstraintChecker(m, pose.Q, set)(pose.p, first);
 }
 
 }  // namespace pmloci::loci

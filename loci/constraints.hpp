@@ -28,6 +28,7 @@
 /// interference constraints are not evaluated either.
 
 #include <array>
+#include <cstddef>
 #include <string>
 
 #include <Eigen/Core>
@@ -116,6 +117,39 @@ ConstraintReport evaluate_constraints(const geometry::Mechanism& m, const geomet
 /// Decides exactly as evaluate_constraints(...).ok().
 bool satisfies_constraints(const geometry::Mechanism& m, const geometry::Pose& pose,
                            const ConstraintSet& set, ConstraintKind* first = nullptr);
+
+/// satisfies_constraints() prepared for one orientation Q: what does not depend on the position
+/// (Q b_i, the cone axes Q j'_i of (3.6), cos beta_i, phi of (3.10), R of (3.9)) is computed once,
+/// so a search at constant orientation (the ray search of 3.3.3.2, Monte Carlo) pays only for the
+/// IK of the legs. Decides exactly as satisfies_constraints() (which is built on it), bit for bit.
+/// Keeps a reference to the mechanism: it must outlive the checker.
+class ConstraintChecker {
+ public:
+  /// @throws std::invalid_argument if the mechanism has more than 6 legs, or det_j_sign is on and
+  /// it does not have 6 actuated joints.
+  ConstraintChecker(const geometry::Mechanism& m, const Eigen::Matrix3d& Q, const ConstraintSet& set);
+  /// True iff the pose (p [m], Q) satisfies every enabled constraint; the first violated one (in the
+  /// order of satisfies_constraints()) in *first (ConstraintKind::none if satisfied).
+  bool operator()(const Eigen::Vector3d& p, ConstraintKind* first = nullptr) const;
+
+  static constexpr std::size_t kMaxLegs = 6;
+
+ private:
+  struct LegData {
+    Eigen::Vector3d qb;           ///< Q b_i [m]
+    Eigen::Vector3d cone_axis;    ///< Q j'_i (the cone axis of (3.6) is its opposite)
+    double cos_beta = 1.0;        ///< cos of the cone half-angle
+    std::array<double, 3> half{};  ///< half lengths of P2P3, P3P5, P1P5 [m]
+  };
+  const geometry::Mechanism* m_;
+  Eigen::Matrix3d Q_;
+  ConstraintSet set_;
+  std::array<LegData, kMaxLegs> legs_;
+  std::size_t n_ = 0;
+  bool need_points_ = false;
+  bool rotation_fails_ = false;   ///< (3.10) violated (it depends on Q only)
+  double cylinder_radius_ = 0.0;  ///< R of (3.9) at phi, if singular_cylinder is on [m]
+};
 
 /// R of (3.9) [m] for the set's b, r at rotation angle phi [rad].
 double singular_cylinder_radius(const geometry::Mechanism& m, const ConstraintSet& set, double phi);

@@ -143,17 +143,21 @@ SingularityFreeRegion singularity_free_region(const DenseLocus& L, const Eigen::
   double a[kMaxRootDegree + 1], roots[kMaxRootDegree];
   double D[kMaxRootDegree + 1][kMaxRootDegree + 1];  // D[j][k] = sum_i c_ijk x^i
   double B[kMaxRootDegree + 1][kMaxRootDegree + 1];  // B[i][j] = sum_k c_ijk z^k
-  auto mark = [&](std::vector<std::uint8_t>& b, int axis, int count, const double* r,
-                  auto&& index_of) {
-    const double lo = c[axis].front();
-    for (int t = 0; t < count; ++t) {
-      int e = static_cast<int>(std::floor((r[t] - lo) / h[axis]));
-      e = std::clamp(e, 0, grid.n[static_cast<std::size_t>(axis)] - 2);
-      b[index_of(e)] = 1;
+  // Blocks the edges of the line along `axis` (edge e at index_of(e)) that contain a root of the
+  // line polynomial a[0..degree], or every edge if the polynomial vanishes identically.
+  auto block_roots = [&](int axis, int degree, auto&& index_of) {
+    std::vector<std::uint8_t>& b = blocked[axis];
+    const int edges = grid.n[static_cast<std::size_t>(axis)] - 1;
+    const std::vector<double>& centres = c[axis];
+    if (is_zero_polynomial(a, degree)) {
+      for (int e = 0; e < edges; ++e) b[index_of(e)] = 1;
+      return;
     }
-  };
-  auto block_line = [&](std::vector<std::uint8_t>& b, int axis, auto&& index_of) {
-    for (int e = 0; e + 1 < grid.n[static_cast<std::size_t>(axis)]; ++e) b[index_of(e)] = 1;
+    const int count = real_roots_in_interval(a, degree, centres.front(), centres.back(), roots);
+    for (int t = 0; t < count; ++t) {
+      const int e = static_cast<int>(std::floor((roots[t] - centres.front()) / h[axis]));
+      b[index_of(std::clamp(e, 0, edges - 1))] = 1;
+    }
   };
   for (int i = 0; i < n0; ++i) {
     const double x = c[0][static_cast<std::size_t>(i)];
@@ -177,13 +181,7 @@ SingularityFreeRegion singularity_free_region(const DenseLocus& L, const Eigen::
         ++R.workspace_voxels;
         state[idx(i, j, k)] = static_cast<std::int8_t>(sign_of(horner(a, dz, z)));
       }
-      auto index_of = [&](int e) { return idx(i, j, e); };
-      if (is_zero_polynomial(a, dz)) {
-        block_line(blocked[2], 2, index_of);
-      } else {
-        mark(blocked[2], 2, real_roots_in_interval(a, dz, c[2].front(), c[2].back(), roots), roots,
-             index_of);
-      }
+      block_roots(2, dz, [&](int e) { return idx(i, j, e); });
     }
   }
   // x- and y-lines, plane by plane.
@@ -195,13 +193,7 @@ SingularityFreeRegion singularity_free_region(const DenseLocus& L, const Eigen::
     for (int j = 0; j < n1; ++j) {
       const double y = c[1][static_cast<std::size_t>(j)];
       for (int i = 0; i <= dx; ++i) a[i] = horner(B[i], dy, y);
-      auto index_of = [&](int e) { return idx(e, j, k); };
-      if (is_zero_polynomial(a, dx)) {
-        block_line(blocked[0], 0, index_of);
-      } else {
-        mark(blocked[0], 0, real_roots_in_interval(a, dx, c[0].front(), c[0].back(), roots), roots,
-             index_of);
-      }
+      block_roots(0, dx, [&](int e) { return idx(e, j, k); });
     }
     for (int i = 0; i < n0; ++i) {
       const double x = c[0][static_cast<std::size_t>(i)];
@@ -210,13 +202,7 @@ SingularityFreeRegion singularity_free_region(const DenseLocus& L, const Eigen::
         for (int e = dx - 1; e >= 0; --e) v = v * x + B[e][j];
         a[j] = v;
       }
-      auto index_of = [&](int e) { return idx(i, e, k); };
-      if (is_zero_polynomial(a, dy)) {
-        block_line(blocked[1], 1, index_of);
-      } else {
-        mark(blocked[1], 1, real_roots_in_interval(a, dy, c[1].front(), c[1].back(), roots), roots,
-             index_of);
-      }
+      block_roots(1, dy, [&](int e) { return idx(i, e, k); });
     }
   }
   const double vv = grid.voxel_volume();

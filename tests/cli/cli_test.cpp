@@ -2,13 +2,11 @@
 // and the message or output; the numbers are checked against the library (the oracle).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -23,8 +21,11 @@
 #include "geometry/mechanism_io.hpp"
 #include "loci/shell_workspace.hpp"
 #include "geometry/pose.hpp"
+#include "tests/cli/cli_test_support.hpp"
 
 namespace {
+
+using namespace pmloci::cli::test;  // TempDir, RunResult, run_cli, read_text, ...
 
 namespace fs = std::filesystem;
 namespace g = pmloci::geometry;
@@ -33,89 +34,11 @@ using nlohmann::json;
 const std::string kPrototype = PMLOCI_DATA_DIR "/mechanisms/prototype_table_3_1.json";
 constexpr double kDeg = M_PI / 180.0;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-}
-
-/// A fresh temporary directory, removed with its content at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    std::string name = (fs::temp_directory_path() / "pmloci_cli_test_XXXXXX").string();
-    std::vector<char> buffer(name.begin(), name.end());
-    buffer.push_back('\0');
-    if (::mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = buffer.data();
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
 /// Names of the entries of `dir`.
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
   return names;
-}
-
-/// Runs `pmloci args...` with stdout and stderr captured in files.
-RunResult run_cli(const std::vector<std::string>& args) {
-  TempDir capture;
-  const fs::path out = capture / "stdout";
-  const fs::path err = capture / "stderr";
-  std::string command = shell_quote(PMLOCI_CLI_PATH);
-  for (const std::string& a : args) command += " " + shell_quote(a);
-  command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string());
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
-
-std::string describe(const RunResult& r) {
-  return "exit code " + std::to_string(r.exit_code) + "\nstdout:\n" + r.out.substr(0, 2000) +
-         "\nstderr:\n" + r.err;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 std::string number(double v) {

@@ -2,10 +2,8 @@
 // pmloci::loci (type2_sections, conic_type_map, singularity_free_region), the oracle.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,8 +17,11 @@
 #include "loci/singularity_free_region.hpp"
 #include "loci/type2_locus.hpp"
 #include "loci/type2_sections.hpp"
+#include "tests/cli/cli_test_support.hpp"
 
 namespace {
+
+using namespace pmloci::cli::test;  // TempDir, RunResult, run_cli, read_text, ...
 
 namespace fs = std::filesystem;
 namespace g = pmloci::geometry;
@@ -30,63 +31,6 @@ using nlohmann::json;
 const std::string kFigure = PMLOCI_DATA_DIR "/mechanisms/figure_b207_r300.json";
 const std::string kPrototype = PMLOCI_DATA_DIR "/mechanisms/prototype_table_3_1.json";
 constexpr double kDeg = M_PI / 180.0;
-
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class TempDir {
- public:
-  TempDir() {
-    std::string name = (fs::temp_directory_path() / "pmloci_sections_cli_XXXXXX").string();
-    std::vector<char> b(name.begin(), name.end());
-    b.push_back('\0');
-    if (::mkdtemp(b.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = b.data();
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& n) const { return path_ / n; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-RunResult run_cli(const std::vector<std::string>& args) {
-  TempDir capture;
-  std::string command = quote(PMLOCI_CLI_PATH);
-  for (const std::string& a : args) command += " " + quote(a);
-  command += " >" + quote((capture / "out").string()) + " 2>" + quote((capture / "err").string());
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(capture / "out");
-  r.err = read_text(capture / "err");
-  return r;
-}
-
-std::string describe(const RunResult& r) {
-  return "exit " + std::to_string(r.exit_code) + "\nstdout:\n" + r.out + "\nstderr:\n" + r.err;
-}
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;

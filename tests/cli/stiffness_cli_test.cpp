@@ -2,11 +2,9 @@
 // message or output; the numbers are checked against pmloci::stiffness (the oracle).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <Eigen/Core>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,8 +17,11 @@
 #include "geometry/pose.hpp"
 #include "stiffness/chain_io.hpp"
 #include "stiffness/five_bar_stiffness.hpp"
+#include "tests/cli/cli_test_support.hpp"
 
 namespace {
+
+using namespace pmloci::cli::test;  // TempDir, RunResult, run_cli, read_text, ...
 
 namespace fs = std::filesystem;
 namespace g = pmloci::geometry;
@@ -30,65 +31,6 @@ using nlohmann::json;
 const std::string kPrototype = PMLOCI_DATA_DIR "/mechanisms/prototype_table_3_1.json";
 const std::string kModel = PMLOCI_DATA_DIR "/stiffness/five_bar_prototype.json";
 constexpr double kDeg = M_PI / 180.0;
-
-// Minimal copies of the helpers of cli_test.cpp (run_cli, TempDir).
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string shell_quote(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-class TempDir {
- public:
-  TempDir() {
-    std::string name = (fs::temp_directory_path() / "pmloci_stiffness_cli_XXXXXX").string();
-    std::vector<char> buffer(name.begin(), name.end());
-    buffer.push_back('\0');
-    if (::mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = buffer.data();
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-RunResult run_cli(const std::vector<std::string>& args) {
-  TempDir capture;
-  std::string command = shell_quote(PMLOCI_CLI_PATH);
-  for (const std::string& a : args) command += " " + shell_quote(a);
-  command += " >" + shell_quote((capture / "stdout").string()) + " 2>" +
-             shell_quote((capture / "stderr").string());
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(capture / "stdout");
-  r.err = read_text(capture / "stderr");
-  return r;
-}
-
-std::string describe(const RunResult& r) {
-  return "exit code " + std::to_string(r.exit_code) + "\nstdout:\n" + r.out.substr(0, 2000) +
-         "\nstderr:\n" + r.err;
-}
 
 s::Matrix6 library_stiffness(const g::Pose& pose) {
   const g::Mechanism m = g::load_mechanism(kPrototype);

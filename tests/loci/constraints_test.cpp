@@ -284,4 +284,41 @@ TEST(Constraints, FastTestDecidesAsTheReportAtRandomPoses) {
   EXPECT_LT(inside, 2900);
 }
 
+TEST(Constraints, CheckerPreparedForAnOrientationDecidesAsTheReport) {
+  // Property: ConstraintChecker(m, Q, set)(p) == evaluate_constraints(m, (p, Q), set).ok(), and
+  // the first violated constraint it names is violated in the report (seeded random positions,
+  // several orientations, each constraint set including the orientation-only (3.10)).
+  const g::Mechanism m = load("optimum_1_constant_orientation_table_3_2");
+  std::mt19937_64 rng(2718);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::vector<l::ConstraintSet> sets = {l::ConstraintSet::mechanical(),
+                                              l::ConstraintSet::constant_orientation(),
+                                              l::ConstraintSet::coupled(-1.0),
+                                              all_with_singularities()};
+  int inside = 0, outside = 0;
+  for (int q = 0; q < 6; ++q) {
+    const Eigen::Matrix3d Q =
+        g::rotation_from_euler({35 * kDeg * u(rng), 12 * kDeg * u(rng), 12 * kDeg * u(rng)});
+    for (const l::ConstraintSet& set : sets) {
+      const l::ConstraintChecker check(m, Q, set);
+      for (int k = 0; k < 400; ++k) {
+        const g::Pose p{Eigen::Vector3d(0.15 * u(rng), 0.15 * u(rng), 0.2 + 0.2 * u(rng)), Q};
+        ConstraintKind first = ConstraintKind::none;
+        const bool ok = check(p.p, &first);
+        const l::ConstraintReport rep = l::evaluate_constraints(m, p, set);
+        ASSERT_EQ(ok, rep.ok()) << "orientation " << q << " sample " << k;
+        if (ok) {
+          EXPECT_EQ(first, ConstraintKind::none);
+          ++inside;
+        } else {
+          EXPECT_TRUE(rep.violated(first)) << l::to_string(first);
+          ++outside;
+        }
+      }
+    }
+  }
+  EXPECT_GT(inside, 500);
+  EXPECT_GT(outside, 500);
+}
+
 }  // namespace
