@@ -6,6 +6,10 @@
 /// workspace at constant (x, y, psi) of section 3.4 and V2 (loci/coupled_workspace.hpp).
 /// Writes DIR/workspace.json (volume, active-constraint statistics, settings) and
 /// DIR/workspace_boundary.csv (boundary points), or DIR/coupled.json and DIR/coupled_surface.csv.
+/// `pmloci workspace MECH.json --shells [--orientation phi,theta,psi] [--z z1,z2,...]`: the
+/// leg-length workspace alone (intersection of the shells of sections 4.2.2, 4.2.8) with exact
+/// z-sections (geometry/exact/exact_shell_section.hpp) and its volume above z = 0 ((3.8)),
+/// written to DIR/shell_sections.json.
 
 #include <array>
 #include <cmath>
@@ -15,10 +19,12 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "geometry/exact/exact_shell_section.hpp"
 #include "geometry/orientation.hpp"
 #include "loci/constrained_workspace.hpp"
 #include "loci/coupled_workspace.hpp"
 #include "loci/design_sweep.hpp"
+#include "loci/shell_workspace.hpp"
 
 namespace pmloci::cli {
 
@@ -36,6 +42,9 @@ struct WorkspaceOptions {
   std::string xy = "0,0";
   std::string psi;          ///< empty: phi_av
   bool no_det_j = false;
+  bool shells = false;
+  std::string heights;  ///< --z with --shells
+  bool z_given = false;  ///< --z was given (else 5 evenly spaced heights)
   std::string out = "pmloci-workspace";
   CommonOptions common;
 };
@@ -279,8 +288,115 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
             << json_path << ", " << csv_path << "\n";
 }
 
+/// Volume tolerance of --shells [m^3] (target of the Gauss-Kronrod error estimate).
+constexpr double kShellVolumeTolerance = 1e-9;
+
+Json point_json(const Eigen::Vector2d& p, const geometry::Units& u) {
+  return Json::array({out_length(p.x(), u), out_length(p.y(), u)});
+}
+
+void run_shells(const WorkspaceOptions& o, const Context& context) {
+  const geometry::Units& u = context.units;
+  const std::string len = length_name(u);
+  if (!o.resolution.empty() || !o.march_step.empty() || !o.tolerance.empty() ||
+      o.mode != "first-exit" || o.constraints != "thesis") {
+    throw usage_error("--shells: --constraints, --resolution, --mode, --march-step and --tolerance "
+                      "do not apply (the shells are the leg-length limits (3.3) alone)");
+  }
+  geometry::EulerAngles e{default_phi(context.mechanism), 0.0, 0.0};
+  if (!o.orientation.empty()) e = parse_orientation(o.orientation, "--orientation", context).angles;
+  const Eigen::Matrix3d Q = rotation_from_angles(e, context.euler);
+  std::vector<geometry::exact::ShellSphere> shells;
+  for (const loci::LegShell& s : loci::leg_shells(context.mechanism, Q)) {
+    shells.push_back({s.centre, s.r_in, s.r_out});
+  }
+  std::vector<double> z;
+  if (o.z_given) {
+    const std::string expected = "comma-separated finite heights in " + len + ", e.g. 200,250";
+    for (const std::string& t : split(o.heights, ',')) {
+      if (t.empty()) throw usage_error("--z: empty height in \"" + o.heights + "\"; expected " + expected);
+      z.push_back(in_length(parse_number(t, "--z", expected), u));
+    }
+    if (z.empty() || z.size() > 1000) throw usage_error("--z: expected 1 to 1000 heights (" + expected + ")");
+  }
+  const geometry::exact::ExactShellVolume v =
+      geometry::exact::exact_shell_volume(shells, kShellVolumeTolerance, 0.0);
+  if (!o.z_given && v.z_max > v.z_min) {  // default: 5 heights evenly inside the z range
+    for (int k = 1; k <= 5; ++k) z.push_back(v.z_min + (v.z_max - v.z_min) * k / 6.0);
+  }
+  make_out_dir(o.out);
+  const double f = out_length(1.0, u);
+  Json sections = Json::array();
+  for (double zk : z) {
+    const geometry::exact::ExactShellSection s = geometry::exact::exact_shell_section(shells, zk);
+    Json arcs = Json::array();
+    for (const geometry::exact::ExactSectionArc& a : s.arcs) {
+      Json also = Json::array();
+      for (int l : a.also_legs) also.push_back(l + 1);
+      arcs.push_back({{"leg", a.leg + 1}, {"also_legs", also}, {"sphere", a.outer ? "outer" : "inner"},
+                      {"centre", point_json(a.centre, u)}, {"radius", out_length(a.radius, u)},
+                      {"from", out_angle(a.from, u)}, {"to", out_angle(a.to, u)},
+                      {"full_circle", a.full_circle}, {"start", point_json(a.start, u)},
+                      {"end", point_json(a.end, u)}});
+    }
+    sections.push_back({{"z", out_length(zk, u)},
+                        {"area", s.area * f * f},
+                        {"area_bound", s.area_bound * f * f},
+                        {"area_enclosure", {s.area_lower * f * f, s.area_upper * f * f}},
+                        {"empty", s.empty},
+                        {"topology",
+                         {{"circles", s.circles}, {"coincident_circles", s.coincident_circles},
+                          {"cut_points", s.cut_points}, {"tangent_points", s.tangent_points},
+                          {"multiple_points", s.multiple_points}, {"vertices", s.vertices},
+                          {"pinch_vertices", s.pinch_vertices}, {"loops", s.loops},
+                          {"point_section", s.point_section}, {"on_one_circle", s.on_one_circle}}},
+                        {"arcs", arcs}});
+  }
+  Json j = json_header("workspace", context);
+  j["workspace"] = "leg-length shells (thesis 4.2.2, 4.2.8), exact z-sections (CGAL circular kernel)";
+  j["orientation"] = {{"phi", out_angle(e.phi, u)}, {"theta", out_angle(e.theta, u)}, {"psi", out_angle(e.psi, u)}};
+  j["arc_convention"] =
+      "angles from < to counter-clockwise about the centre; outer arcs travelled from -> to, inner "
+      "to -> from (region on the left); start/end in the direction of travel; legs from 1";
+  Json sh = Json::array();
+  for (std::size_t i = 0; i < shells.size(); ++i) {
+    const Eigen::Vector3d& c = shells[i].centre;
+    sh.push_back({{"leg", i + 1}, {"centre", {out_length(c.x(), u), out_length(c.y(), u), out_length(c.z(), u)}},
+                  {"r_in", out_length(shells[i].r_in, u)}, {"r_out", out_length(shells[i].r_out, u)}});
+  }
+  j["shells"] = sh;
+  j["area_unit"] = unit_power(len, 2);
+  j["sections"] = sections;
+  j["volume"] = {{"value", v.volume * f * f * f},
+                 {"unit", unit_power(len, 3)},
+                 {"value_m3", v.volume},
+                 {"error_bound", v.error_bound * f * f * f},
+                 {"quadrature_estimate", v.quadrature_estimate * f * f * f},
+                 {"rounding_bound", v.rounding_bound * f * f * f},
+                 {"tolerance", kShellVolumeTolerance * f * f * f},
+                 {"z_floor", 0.0},
+                 {"z_min", out_length(v.z_min, u)},
+                 {"z_max", out_length(v.z_max, u)},
+                 {"pieces", v.pieces},
+                 {"sections", v.sections}};
+  const std::string json_path = (std::filesystem::path(o.out) / "shell_sections.json").string();
+  write_file_atomically(json_path, j.dump(2) + "\n");
+  std::cout << "pmloci workspace --shells: volume " << v.volume << " m^3 (error bound "
+            << v.error_bound << " m^3, z in [" << v.z_min << ", " << v.z_max << "] m), "
+            << z.size() << " exact sections; wrote " << json_path << "\n";
+}
+
 void run(const WorkspaceOptions& o) {
   const Context context = make_context(o.mechanism, o.common);
+  if (o.z_given && !o.shells) throw usage_error("--z needs --shells");
+  if (o.shells) {
+    if (o.coupled) throw usage_error("--shells and --coupled exclude each other");
+    if (o.no_det_j || !o.psi.empty() || o.xy != "0,0") {
+      throw usage_error("--xy, --psi and --no-det-j need --coupled");
+    }
+    run_shells(o, context);
+    return;
+  }
   if (o.coupled) {
     if (!o.orientation.empty()) throw usage_error("--orientation: not used with --coupled (give --psi)");
     run_coupled(o, context);
@@ -317,9 +433,18 @@ void add_workspace_command(CLI::App& app) {
   sub->add_option("--xy", o->xy, "x,y in the length unit with --coupled (default 0,0)");
   sub->add_option("--psi", o->psi, "psi in the angle unit with --coupled (default: phi_av of (3.14))");
   sub->add_flag("--no-det-j", o->no_det_j, "With --coupled: do not apply the det J sign condition");
+  sub->add_flag("--shells", o->shells,
+                "Leg-length workspace alone (the shells of 4.2.2, 4.2.8): exact z-sections and "
+                "the volume above z = 0 with error bound, DIR/shell_sections.json");
+  sub->add_option("--z", o->heights,
+                  "With --shells: comma-separated heights in the length unit (default: 5 evenly "
+                  "spaced in the volume's z range)");
   sub->add_option("--out", o->out, "Output directory (default pmloci-workspace)");
   add_model_options(*sub, o->common);
-  sub->callback([o] { run(*o); });
+  sub->callback([o, sub] {
+    o->z_given = sub->count("--z") > 0;
+    run(*o);
+  });
 }
 
 }  // namespace pmloci::cli

@@ -5,7 +5,8 @@ add_library(pmloci_geometry STATIC
   mechanism_io.cpp
   inverse_kinematics.cpp
   jacobians.cpp
-  forward_kinematics.cpp)
+  forward_kinematics.cpp
+  polynomial_roots.cpp)
 add_library(pmloci::geometry ALIAS pmloci_geometry)
 target_include_directories(pmloci_geometry PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)

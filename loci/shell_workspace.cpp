@@ -1,10 +1,13 @@
 #include "loci/shell_workspace.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "geometry/check.hpp"
+#include "geometry/detail/section_integration.hpp"
+#include "geometry/polynomial_roots.hpp"
 
 namespace pmloci::loci {
 
@@ -85,7 +88,20 @@ ShellSection shell_section(const std::vector<LegShell>& shells, double z) {
                          static_cast<int>(i)});
     }
   }
+  // A circle equal (within the tangency slack) to an earlier one of the same kind, e.g. the
+  // shells of two legs with the same centre and radii, bounds the section once.
+  auto duplicate = [&](std::size_t a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      const Circle &ca = circles[a], &cb = circles[b];
+      const double slack = kTangencySlack * (ca.r + cb.r);
+      if (ca.outer == cb.outer && (ca.c - cb.c).norm() <= slack && std::abs(ca.r - cb.r) <= slack) {
+        return true;
+      }
+    }
+    return false;
+  };
   for (std::size_t a = 0; a < circles.size(); ++a) {
+    if (duplicate(a)) continue;
     const Circle& ca = circles[a];
     std::vector<double> cuts;
     for (std::size_t b = 0; b < circles.size(); ++b) {
@@ -127,20 +143,6 @@ ShellSection shell_section(const std::vector<LegShell>& shells, double z) {
   return out;
 }
 
-namespace {
-
-/// Gauss-Kronrod 7-15 nodes and weights on [-1, 1].
-constexpr double kXk[8] = {0.991455371120813, 0.949107912342759, 0.864864423359769,
-                           0.741531185599394, 0.586087235467691, 0.405845151377397,
-                           0.207784955007898, 0.0};
-constexpr double kWk[8] = {0.022935322010529, 0.063092092629979, 0.104790010322250,
-                           0.140653259715525, 0.169004726639267, 0.190350578064785,
-                           0.204432940075298, 0.209482141084728};
-constexpr double kWg[4] = {0.129484966168870, 0.279705391489277, 0.381830050505119,
-                           0.417959183673469};  // at kXk[1], kXk[3], kXk[5], kXk[7]
-
-}  // namespace
-
 ShellVolume shell_volume(const std::vector<LegShell>& shells, double tolerance, double z_floor) {
   PMLOCI_CHECK_ARG(tolerance > 0.0 && std::isfinite(tolerance),
                    "tolerance must be a finite number > 0 [m^3], got " << tolerance);
@@ -148,49 +150,53 @@ ShellVolume shell_volume(const std::vector<LegShell>& shells, double tolerance, 
   ShellVolume v;
   v.z_min = z_floor;
   v.z_max = std::numeric_limits<double>::infinity();
-  std::vector<double> breaks;
   for (const LegShell& s : shells) {
     v.z_min = std::max(v.z_min, s.centre.z() - s.r_out);
     v.z_max = std::min(v.z_max, s.centre.z() + s.r_out);
-    for (double e : {s.centre.z() - s.r_out, s.centre.z() + s.r_out, s.centre.z() - s.r_in,
-                     s.centre.z() + s.r_in}) {
-      breaks.push_back(e);
-    }
   }
   if (!(v.z_max > v.z_min)) return v;
-  breaks.push_back(v.z_min);
-  breaks.push_back(v.z_max);
+  // Split points: the poles of every sphere and the heights where the traces of two spheres of
+  // different legs are tangent (the section's topology changes there).
+  struct Sphere {
+    std::size_t leg;
+    double r;
+  };
+  std::vector<Sphere> spheres;
+  for (std::size_t i = 0; i < shells.size(); ++i) {
+    spheres.push_back({i, shells[i].r_out});
+    if (shells[i].r_in > 0.0) spheres.push_back({i, shells[i].r_in});
+  }
+  std::vector<double> breaks = {v.z_min, v.z_max};
+  for (const Sphere& s : spheres) {
+    breaks.push_back(shells[s.leg].centre.z() - s.r);
+    breaks.push_back(shells[s.leg].centre.z() + s.r);
+  }
+  double roots[geometry::kMaxRootDegree];
+  for (std::size_t a = 0; a < spheres.size(); ++a) {
+    for (std::size_t b = a + 1; b < spheres.size(); ++b) {
+      if (spheres[a].leg == spheres[b].leg) continue;
+      const Eigen::Vector3d &ca = shells[spheres[a].leg].centre, &cb = shells[spheres[b].leg].centre;
+      const double d2 = (ca - cb).head<2>().squaredNorm();
+      const std::array<double, 5> q = geometry::detail::tangency_polynomial(
+          d2, ca.z(), spheres[a].r, cb.z(), spheres[b].r, d2 == 0.0);
+      const int n = geometry::real_roots_in_interval(q.data(), 4, v.z_min, v.z_max, roots);
+      breaks.insert(breaks.end(), roots, roots + n);
+    }
+  }
   std::sort(breaks.begin(), breaks.end());
-  std::vector<std::pair<double, double>> todo;
-  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
-    const double a = std::max(breaks[k], v.z_min), b = std::min(breaks[k + 1], v.z_max);
-    if (b > a) todo.emplace_back(a, b);
-  }
-  // Adaptive bisection, error budget proportional to the interval length.
-  const double length = v.z_max - v.z_min;
-  while (!todo.empty()) {
-    const auto [a, b] = todo.back();
-    todo.pop_back();
-    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    double kronrod = 0.0, gauss = 0.0;
-    for (int i = 0; i < 8; ++i) {
-      const double fp = shell_section(shells, mid + half * kXk[i]).area;
-      const double fm = i < 7 ? shell_section(shells, mid - half * kXk[i]).area : 0.0;
-      v.sections += i < 7 ? 2 : 1;
-      kronrod += kWk[i] * (fp + fm);
-      if (i % 2 == 1) gauss += kWg[i / 2] * (i == 7 ? fp : fp + fm);
-    }
-    kronrod *= half;
-    gauss *= half;
-    const double err = std::abs(kronrod - gauss);
-    if (err <= tolerance * (b - a) / length || half < 1e-9) {
-      v.volume += kronrod;
-      v.error_estimate += err;
-    } else {
-      todo.emplace_back(a, mid);
-      todo.emplace_back(mid, b);
-    }
-  }
+  breaks.erase(std::remove_if(breaks.begin(), breaks.end(),
+                              [&](double z) { return z < v.z_min || z > v.z_max; }),
+               breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  const geometry::detail::Quadrature q = geometry::detail::adaptive_gauss_kronrod(
+      [&](double z, double& bound) {
+        bound = 0.0;
+        return shell_section(shells, z).area;
+      },
+      breaks, tolerance, 1e-9);
+  v.volume = q.value;
+  v.error_estimate = q.estimate;
+  v.sections = q.evaluations;
   return v;
 }
 

@@ -11,7 +11,10 @@
 /// double cuts) and an arc belongs to the boundary iff its midpoint satisfies every other
 /// constraint. The area follows from Green's theorem on the arcs (closed form per arc), and the
 /// volume from adaptive Gauss-Kronrod (7-15) integration of the area over z, split at the poles
-/// of every sphere.
+/// of every sphere and at the heights where the traces of two spheres are tangent (where the
+/// area has a kink; geometry/detail/section_integration.hpp). The exact counterpart, with the
+/// topology decided in rational arithmetic and a rounding bound on every area, is
+/// geometry/exact/exact_shell_section.hpp.
 
 #include <vector>
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "geometry/check.hpp"
+#include "geometry/polynomial_roots.hpp"
 
 namespace pmloci::loci {
 
@@ -17,11 +18,7 @@ constexpr long kMaxVoxels = 1L << 27;
 /// Voxel state: the sign of the polynomial (-1, 0, 1) at an in-workspace centre, or outside.
 constexpr std::int8_t kOutside = 2;
 
-inline double horner(const double* a, int n, double t) {
-  double v = a[n];
-  for (int k = n - 1; k >= 0; --k) v = v * t + a[k];
-  return v;
-}
+using geometry::horner;
 
 inline int sign_of(double v) { return (v > 0.0) - (v < 0.0); }
 

@@ -23,6 +23,7 @@
 
 #include "geometry/mechanism.hpp"
 #include "geometry/orientation.hpp"
+#include "geometry/polynomial_roots.hpp"
 #include "loci/shell_workspace.hpp"
 #include "loci/type2_locus.hpp"
 
@@ -46,20 +47,10 @@ struct Box3 {
 /// coordinate) when the outer spheres do not intersect.
 Box3 shell_bounding_box(const std::vector<LegShell>& shells, double z_floor);
 
-/// Real roots of a univariate polynomial a[0] + a[1] t + ... + a[n] t^n in the open interval
-/// (lo, hi), sorted, by the derivative cascade: the real roots of p' split [lo, hi] into
-/// intervals where p is monotone, and a sign change of p on such an interval brackets exactly one
-/// root, found by Newton's method safeguarded by bisection to full double precision.
-/// Only roots where p changes sign are returned (odd multiplicity, once each); a root of even
-/// multiplicity (a tangency) is not. Leading zero coefficients lower the degree (degree drop).
-/// @param a coefficients, ascending powers; @param n degree bound, 0 <= n <= kMaxRootDegree.
-/// @param[out] roots at least n entries. @return the number of roots written.
-/// \note An identically zero polynomial has no roots here (check it with is_zero_polynomial()).
-inline constexpr int kMaxRootDegree = 8;
-int real_roots_in_interval(const double* a, int n, double lo, double hi, double* roots);
-
-/// True iff every coefficient a[0..n] is 0.
-bool is_zero_polynomial(const double* a, int n);
+/// The root finder of geometry/polynomial_roots.hpp, used by the sections below.
+using geometry::is_zero_polynomial;
+using geometry::kMaxRootDegree;
+using geometry::real_roots_in_interval;
 
 /// The locus polynomial at one orientation, dense in (x, y, z): c[(i * (dy + 1) + j) * (dz + 1)
 /// + k] is the coefficient of x^i y^j z^k [det_basis units, lengths in m].

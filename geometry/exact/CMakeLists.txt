@@ -8,6 +8,7 @@ add_library(pmloci_geometry_exact STATIC
   mechanism_singularity.cpp
   type2_predicate.cpp
   surface_mesh.cpp
+  exact_shell_section.cpp
   mesh_io.cpp
   detail/integer_linear_algebra.cpp
   detail/radical_number.cpp

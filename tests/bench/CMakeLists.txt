@@ -10,7 +10,7 @@ if(PMLOCI_BUILD_SYMBOLIC)
 endif()
 
 add_executable(pmloci_exact_bench exact_bench.cpp)
-target_link_libraries(pmloci_exact_bench PRIVATE pmloci::geometry_exact benchmark::benchmark pmloci_warnings)
+target_link_libraries(pmloci_exact_bench PRIVATE pmloci::geometry_exact pmloci::loci benchmark::benchmark pmloci_warnings)
 target_compile_definitions(pmloci_exact_bench PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 
 add_executable(pmloci_mesh_bench mesh_bench.cpp)

@@ -12,10 +12,13 @@
 #include "geometry/actuated_line_basis.hpp"
 #include "geometry/exact/exact_line.hpp"
 #include "geometry/exact/exact_pose.hpp"
+#include "geometry/exact/exact_shell_section.hpp"
 #include "geometry/exact/line_variety.hpp"
 #include "geometry/exact/mechanism_singularity.hpp"
 #include "geometry/exact/type2_predicate.hpp"
 #include "geometry/mechanism_io.hpp"
+#include "geometry/orientation.hpp"
+#include "loci/shell_workspace.hpp"
 #include "tests/geometry/test_mechanisms.hpp"
 
 namespace {
@@ -158,6 +161,31 @@ BENCHMARK(BM_AnalyzeExactPose)
     ->Arg(1)
     ->ArgNames({"singular"})
     ->Unit(benchmark::kMicrosecond);
+
+// One z-section of the leg-length workspace of the prototype at (10, 30, 30) deg, z = 225 mm:
+// arg 0 the exact section (geometry/exact/exact_shell_section.hpp, CGAL circular kernel), arg 1
+// the double one (loci::shell_section); counter area_bound (exact only).
+void BM_ShellSection(benchmark::State& state) {
+  const double deg = M_PI / 180;
+  const std::vector<pmloci::loci::LegShell> shells = pmloci::loci::leg_shells(
+      prototype(), rotation_from_euler(EulerAngles{10 * deg, 30 * deg, 30 * deg}));
+  std::vector<ShellSphere> exact;
+  for (const pmloci::loci::LegShell& s : shells) exact.push_back({s.centre, s.r_in, s.r_out});
+  double area = 0.0, bound = 0.0;
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      const ExactShellSection s = exact_shell_section(exact, 0.225);
+      area = s.area;
+      bound = s.area_bound;
+    } else {
+      area = pmloci::loci::shell_section(shells, 0.225).area;
+    }
+    benchmark::DoNotOptimize(area);
+  }
+  state.counters["area_m2"] = area;
+  state.counters["area_bound"] = bound;
+}
+BENCHMARK(BM_ShellSection)->Arg(0)->Arg(1)->ArgNames({"double"})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

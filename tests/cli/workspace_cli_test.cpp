@@ -19,6 +19,7 @@
 #include "loci/constrained_workspace.hpp"
 #include "loci/coupled_workspace.hpp"
 #include "loci/design_sweep.hpp"
+#include "loci/shell_workspace.hpp"
 
 namespace {
 
@@ -163,6 +164,83 @@ TEST(WorkspaceCli, BadInputExitsTwoNamingTheOption) {
     EXPECT_NE(r.err.find(c.option), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(out + ".csv"));
+}
+
+// pmloci workspace --shells: exact z-sections and the volume of the leg-length shells. Oracle:
+// loci::shell_section (double) for the arcs and areas (mm, mm^2), loci::shell_volume converged to
+// 1e-13 m^3 for the volume.
+TEST(WorkspaceCli, ShellsWritesExactSectionsAndTheVolume) {
+  TempDir dir;
+  const std::string out = (dir.path() / "sh").string();
+  const std::string mech = PMLOCI_DATA_DIR "/mechanisms/figure_b207_r300.json";
+  const RunResult r = run_cli({"workspace", mech, "--shells", "--orientation", "10,30,30", "--z",
+                               "225,300,2000", "--out", out}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(read_text(fs::path(out) / "shell_sections.json"));
+  const std::vector<l::LegShell> shells =
+      l::leg_shells(g::load_mechanism(mech), g::rotation_from_euler({10 * kDeg, 30 * kDeg, 30 * kDeg}));
+  ASSERT_EQ(j["sections"].size(), 3u);
+  EXPECT_EQ(j["area_unit"], "mm^2");
+  for (std::size_t k = 0; k < 3; ++k) {
+    const json& s = j["sections"][k];
+    const double z = s["z"].get<double>() * 1e-3;
+    const l::ShellSection d = l::shell_section(shells, z);
+    EXPECT_NEAR(s["area"].get<double>(), d.area * 1e6, 1e-12 * 1e6 * std::max(d.area, 1e-3)) << z;
+    EXPECT_LE(s["area_enclosure"][0].get<double>(), s["area"].get<double>() + s["area_bound"].get<double>());
+    ASSERT_EQ(s["arcs"].size(), d.arcs.size()) << z;
+    for (const json& a : s["arcs"]) {
+      int matches = 0;
+      for (const l::SectionArc& b : d.arcs) {
+        const double from = a["from"].get<double>() * kDeg, to = a["to"].get<double>() * kDeg;
+        matches += b.leg + 1 == a["leg"].get<int>() && b.outer == (a["sphere"] == "outer") &&
+                   std::abs(b.from - from) < 1e-9 && std::abs(b.to - to) < 1e-9 &&
+                   std::abs(b.radius * 1e3 - a["radius"].get<double>()) < 1e-9;
+      }
+      EXPECT_EQ(matches, 1) << a.dump();
+      // The start lies on the arc's circle (mm).
+      const double dx = a["start"][0].get<double>() - a["centre"][0].get<double>();
+      const double dy = a["start"][1].get<double>() - a["centre"][1].get<double>();
+      EXPECT_NEAR(std::hypot(dx, dy), a["radius"].get<double>(), 1e-9);
+    }
+  }
+  EXPECT_EQ(j["sections"][0]["topology"]["loops"].get<int>(), 1);
+  EXPECT_TRUE(j["sections"][2]["empty"].get<bool>());  // z = 2 m: above every shell
+  const l::ShellVolume reference = l::shell_volume(shells, 1e-13, 0.0);
+  const json& v = j["volume"];
+  EXPECT_EQ(v["unit"], "mm^3");
+  EXPECT_NEAR(v["value_m3"].get<double>(), reference.volume,
+              v["error_bound"].get<double>() * 1e-9 + reference.error_estimate);
+  EXPECT_GT(v["error_bound"].get<double>(), 0.0);
+  EXPECT_LT(v["error_bound"].get<double>() * 1e-9, 1e-9);
+  EXPECT_EQ(v["z_floor"].get<double>(), 0.0);
+  EXPECT_NEAR(v["z_max"].get<double>(), reference.z_max * 1e3, 1e-9);
+  EXPECT_NE(r.out.find("exact sections"), std::string::npos);
+  // Default heights: five inside the z range.
+  const std::string out2 = (dir.path() / "sh2").string();
+  const RunResult r2 = run_cli({"workspace", mech, "--shells", "--out", out2}, dir);
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(json::parse(read_text(fs::path(out2) / "shell_sections.json"))["sections"].size(), 5u);
+}
+
+TEST(WorkspaceCli, ShellsBadZExitsTwoAndWritesNothing) {
+  TempDir dir;
+  const std::string out = (dir.path() / "sh").string();
+  const std::string mech = PMLOCI_DATA_DIR "/mechanisms/figure_b207_r300.json";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--shells", "--z", "a,b"}, {"--shells", "--z", ""},
+        {"--shells", "--z", "100,,200"}, {"--shells", "--z", "nan"}, {"--z", "200"},
+        {"--shells", "--coupled"}, {"--shells", "--resolution", "31,21"}}) {
+    std::vector<std::string> all = {"workspace", mech};
+    all.insert(all.end(), args.begin(), args.end());
+    all.insert(all.end(), {"--out", out});
+    const RunResult r = run_cli(all, dir);
+    EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
+    EXPECT_NE(r.err.find("--"), std::string::npos) << r.err;
+    if (args.size() >= 2 && args[args.size() - 2] == "--z") {
+      EXPECT_NE(r.err.find("--z"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(fs::path(out) / "shell_sections.json"));
+  }
 }
 
 TEST(SweepCli, CsvAndJsonMatchTheLibraryAndRangesMerge) {

@@ -170,6 +170,36 @@ TEST(ShellWorkspace, SingleShellIsExact) {
   EXPECT_LT(v.error_estimate, 1e-10);
 }
 
+// Oracle: closed form. Two legs with the same shell (and one more shell cutting them) bound the
+// section once: the area is that of one leg's annulus cut by the third.
+TEST(ShellWorkspace, IdenticalShellsOfTwoLegsCountOnce) {
+  const LegShell same{Eigen::Vector3d(0.1, -0.2, 0.05), 0.18, 0.54};
+  const std::vector<LegShell> one = {same}, two = {same, same};
+  for (double z : {0.05, 0.2, 0.3}) {
+    const ShellSection s1 = shell_section(one, z), s2 = shell_section(two, z);
+    EXPECT_NEAR(s2.area, s1.area, 1e-14) << z;
+    EXPECT_EQ(s2.arcs.size(), s1.arcs.size()) << z;
+  }
+  const LegShell cut{Eigen::Vector3d(0.5, -0.2, 0.05), 0.0, 0.5};
+  const std::vector<LegShell> pair = {same, cut}, triple = {same, cut, same};
+  for (double z : {0.05, 0.25}) {
+    EXPECT_NEAR(shell_section(triple, z).area, shell_section(pair, z).area, 1e-14) << z;
+  }
+}
+
+// Oracle: convergence. Split at the heights where two traces are tangent (kinks of the area),
+// the error estimate is honest: the prototype at phi = 28 deg, z > 0, at tolerance 1e-10 is
+// within the tolerance of the converged value (split at the poles only it was 9.8e-10 m^3 off
+// with an estimate of 3e-12).
+TEST(ShellWorkspace, VolumeErrorEstimateHoldsAcrossTangencyHeights) {
+  const geometry::Mechanism m = geometry::load_mechanism(test::mechanism_path("prototype_table_3_1.json"));
+  const std::vector<LegShell> shells = leg_shells(m, geometry::rotation_from_euler({28 * M_PI / 180, 0, 0}));
+  const ShellVolume coarse = shell_volume(shells, 1e-10, 0.0), fine = shell_volume(shells, 1e-13, 0.0);
+  EXPECT_LT(std::abs(coarse.volume - fine.volume), 1e-10);
+  EXPECT_LT(coarse.error_estimate, 1e-10);
+  EXPECT_NEAR(fine.volume, 0.150618661012713, 1e-12);  // the exact sections' volume (exact_shell_section_test)
+}
+
 // Oracle: the volume of the lens of two balls, pi (R + r - d)^2 (d^2 + 2 d r - 3 r^2 + 2 d R +
 // 6 r R - 3 R^2) / (12 d).
 TEST(ShellWorkspace, LensOfTwoBalls) {

@@ -6,9 +6,10 @@ add_executable(pmloci_geometry_exact_tests
   line_variety_test.cpp
   mechanism_singularity_test.cpp
   type2_predicate_test.cpp
-  surface_mesh_test.cpp)
+  surface_mesh_test.cpp
+  exact_shell_section_test.cpp)
 target_link_libraries(pmloci_geometry_exact_tests PRIVATE
-  pmloci::geometry_exact GTest::gmock GTest::gtest_main pmloci_warnings)
+  pmloci::geometry_exact pmloci::loci GTest::gmock GTest::gtest_main pmloci_warnings)
 target_compile_definitions(pmloci_geometry_exact_tests PRIVATE
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 gtest_discover_tests(pmloci_geometry_exact_tests

@@ -1,0 +1,101 @@
+#pragma once
+/// \file section_integration.hpp
+/// Volume of a region by integration of its z-section areas (thesis, sections 4.2.2 and 4.2.8:
+/// the leg-length workspace as an intersection of spherical shells), shared by the floating-point
+/// sections of loci/shell_workspace.hpp and the exact ones of geometry/exact/exact_shell_section.hpp:
+/// - the heights where the sections of two spheres are tangent, where the section topology
+///   changes and the area has a kink (split points of the integration);
+/// - adaptive Gauss-Kronrod (7-15) integration over the pieces between split points.
+
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace pmloci::geometry::detail {
+
+/// Coefficients q[0..4] (ascending powers of z) of
+///   P(z) = (d^2 - s_a(z) - s_b(z))^2 - 4 s_a(z) s_b(z),  s(z) = R^2 - (z - c_z)^2,
+/// d the horizontal distance of the centres: the circles cut by the plane z from the spheres
+/// (a, Ra) and (b, Rb) are tangent iff P(z) = 0 (|d| = r_a +- r_b with r^2 = s). For concentric
+/// traces (`concentric`, d = 0) it is s_a - s_b instead: the circles are equal (and swap their
+/// nesting) where it vanishes. FT: double or an exact field type.
+template <class FT>
+std::array<FT, 5> tangency_polynomial(const FT& d2, const FT& za, const FT& Ra, const FT& zb,
+                                      const FT& Rb, bool concentric) {
+  // s(z) = -z^2 + 2 c z + (R^2 - c^2)
+  const std::array<FT, 3> sa{Ra * Ra - za * za, FT(2) * za, FT(-1)};
+  const std::array<FT, 3> sb{Rb * Rb - zb * zb, FT(2) * zb, FT(-1)};
+  if (concentric) return {sa[0] - sb[0], sa[1] - sb[1], sa[2] - sb[2], FT(0), FT(0)};
+  std::array<FT, 3> u;
+  for (std::size_t k = 0; k < 3; ++k) u[k] = -(sa[k] + sb[k]);
+  u[0] += d2;
+  std::array<FT, 5> q;
+  for (FT& x : q) x = FT(0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) q[i + j] += u[i] * u[j] - FT(4) * sa[i] * sb[j];
+  }
+  return q;
+}
+
+/// Result of adaptive_gauss_kronrod().
+struct Quadrature {
+  double value = 0.0;
+  double estimate = 0.0;  ///< sum of |K15 - G7| over the accepted intervals
+  double bound = 0.0;     ///< sum over intervals of half-width * sum w_k bound_k (integrand rounding)
+  int evaluations = 0;
+};
+
+/// Integrates f over [breaks.front(), breaks.back()], each piece between consecutive (sorted)
+/// breaks separately, by adaptive bisection with Gauss-Kronrod 7-15: an interval is accepted
+/// when |K15 - G7| <= tolerance * (its length / total length) or its half-width is below
+/// min_half. f(z, bound) returns the integrand and stores a bound on its error in `bound`.
+template <class F>
+Quadrature adaptive_gauss_kronrod(F&& f, const std::vector<double>& breaks, double tolerance,
+                                  double min_half) {
+  // Gauss-Kronrod 7-15 nodes and weights on [-1, 1].
+  static constexpr double kXk[8] = {0.991455371120813, 0.949107912342759, 0.864864423359769,
+                                    0.741531185599394, 0.586087235467691, 0.405845151377397,
+                                    0.207784955007898, 0.0};
+  static constexpr double kWk[8] = {0.022935322010529, 0.063092092629979, 0.104790010322250,
+                                    0.140653259715525, 0.169004726639267, 0.190350578064785,
+                                    0.204432940075298, 0.209482141084728};
+  static constexpr double kWg[4] = {0.129484966168870, 0.279705391489277, 0.381830050505119,
+                                    0.417959183673469};  // at kXk[1], kXk[3], kXk[5], kXk[7]
+  Quadrature q;
+  if (breaks.size() < 2) return q;
+  const double length = breaks.back() - breaks.front();
+  std::vector<std::pair<double, double>> todo;
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    if (breaks[k + 1] > breaks[k]) todo.emplace_back(breaks[k], breaks[k + 1]);
+  }
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    double kronrod = 0.0, gauss = 0.0, rounding = 0.0;
+    for (int i = 0; i < 8; ++i) {
+      double bp = 0.0, bm = 0.0;
+      const double fp = f(mid + half * kXk[i], bp);
+      const double fm = i < 7 ? f(mid - half * kXk[i], bm) : 0.0;
+      q.evaluations += i < 7 ? 2 : 1;
+      kronrod += kWk[i] * (fp + fm);
+      rounding += kWk[i] * (bp + bm);
+      if (i % 2 == 1) gauss += kWg[i / 2] * (i == 7 ? fp : fp + fm);
+    }
+    kronrod *= half;
+    gauss *= half;
+    const double err = std::abs(kronrod - gauss);
+    if (err <= tolerance * (b - a) / length || half < min_half) {
+      q.value += kronrod;
+      q.estimate += err;
+      q.bound += half * rounding;
+    } else {
+      todo.emplace_back(a, mid);
+      todo.emplace_back(mid, b);
+    }
+  }
+  return q;
+}
+
+}  // namespace pmloci::geometry::detail
