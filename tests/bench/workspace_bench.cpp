@@ -29,6 +29,16 @@ void BM_ConstraintsOnePose(benchmark::State& state) {
 }
 BENCHMARK(BM_ConstraintsOnePose);
 
+/// The same test with the orientation's work done once (l::ConstraintChecker), as in the ray
+/// search.
+void BM_ConstraintCheckerOnePose(benchmark::State& state) {
+  const g::Mechanism m = load("optimum_1_constant_orientation_table_3_2");
+  const g::Pose p = g::Pose::from_euler({0.01, 0.02, 0.19}, {28 * kDeg, 0, 0});
+  const l::ConstraintChecker check(m, p.Q, l::ConstraintSet::constant_orientation());
+  for (auto _ : state) benchmark::DoNotOptimize(check(p.p));
+}
+BENCHMARK(BM_ConstraintCheckerOnePose);
+
 /// V1 of the first optimum at the thesis's 91 x 61 directions; march 20 mm, tolerance 0.5 mm.
 void BM_V1(benchmark::State& state) {
   const g::Mechanism m = load("optimum_1_constant_orientation_table_3_2");
