@@ -12,6 +12,7 @@ add_library(pmloci_cli STATIC
   classify_command.cpp
   plot_command.cpp
   report.cpp
+  type2_figures.cpp
   dexterity_command.cpp
   workspace_command.cpp
   sweep_command.cpp

@@ -14,8 +14,9 @@
 /// output): the Type II locus equations of both actuation cases (the checked-in family kernels
 /// for mechanisms of the equilateral family, else derived exactly as `pmloci derive` does), the
 /// figures (z-sections of the workspace with both loci, 3-D view, top view at a pose satisfying
-/// condition 5a, conic type map, dexterity map, workspace volume over two orientation angles)
-/// as SVG + PNG with their gnuplot scripts and data, and DIR/index.html linking everything.
+/// condition 5a, conic type map, dexterity map, workspace volume over two orientation angles,
+/// the workspace at constant (x, y, psi) of section 3.4 as Fig. 3.8) as SVG + PNG with their
+/// gnuplot scripts and data, and DIR/index.html linking everything.
 /// The figures are drawn at the orientation of --orientation, else at (10, 10, 10) deg.
 
 #include <unistd.h>
@@ -44,16 +45,20 @@
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/jacobians.hpp"
 #include "cli/report.hpp"
+#include "cli/type2_figures.hpp"
 #include "geometry/exact/exact_line.hpp"
 #include "geometry/exact/mesh_io.hpp"
 #include "geometry/exact/line_variety.hpp"
 #include "geometry/exact/mechanism_singularity.hpp"
 #include "geometry/orientation.hpp"
+#include "loci/coupled_workspace.hpp"
+#include "loci/design_sweep.hpp"
 #include "loci/dexterity_map.hpp"
 #include "loci/locus_surfaces.hpp"
 #include "loci/shell_workspace.hpp"
 #include "loci/type2_locus.hpp"
 #include "plotting/conic_map_figure.hpp"
+#include "plotting/coupled_workspace_figure.hpp"
 #include "plotting/dexterity_figure.hpp"
 #include "plotting/locus_scene.hpp"
 #include "plotting/scene_sections_figure.hpp"
@@ -220,6 +225,7 @@ struct FigureResults {
   std::vector<PoseClassification> classifications;
   Json loci_json;
   Json figures_json = Json::object();
+  Json coupled_json;  ///< the workspace at constant (x, y, psi) of the report's figure
   std::string summary;
 };
 
@@ -299,51 +305,6 @@ void add_figure(Report& report, FigureResults& results, const std::string& key,
   results.figures_json[key] = figure_json(svg, png, script, data);
 }
 
-/// The locus evaluators of both cases and the equation files (written into `dir`).
-struct Loci {
-  std::optional<lc::Type2Locus> case1, case2;
-  std::string source;
-  std::vector<std::pair<std::string, std::string>> files;  ///< name, description
-  std::string note;
-};
-
-Loci load_or_derive_loci(const g::Mechanism& m, const std::string& mechanism_path,
-                         const std::string& dir) {
-  Loci loci;
-  if (m.family) {
-    loci.case1 = lc::Type2Locus::family(m, lc::ActuationCase::case1);
-    loci.case2 = lc::Type2Locus::family(m, lc::ActuationCase::case2);
-    loci.source = "the checked-in generated kernels of the equilateral family "
-                  "(loci/generated/type2_family.gen.hpp, symbolic b, r)";
-    for (const auto& [ext, what] :
-         {std::pair<std::string, std::string>{"gen.hpp", "C++ kernels (symbolic b, r)"},
-          {"gen.tex", "LaTeX of the loci"},
-          {"gen.txt", "text for Maple, Mathematica, SymPy"}}) {
-      const fs::path source = fs::path(PMLOCI_GENERATED_DIR) / ("type2_family." + ext);
-      std::error_code ec;
-      if (!fs::is_regular_file(source, ec)) continue;
-      const std::string name = "type2_family." + ext;
-      fs::copy_file(source, fs::path(dir) / name, fs::copy_options::overwrite_existing, ec);
-      if (ec) throw runtime_failure("cannot copy " + source.string() + ": " + ec.message());
-      loci.files.emplace_back(name, what + std::string(" (copy of loci/generated/") + name + ")");
-    }
-    if (loci.files.empty()) loci.note = "the generated family files were not found";
-    return loci;
-  }
-  DerivedLoci derived;
-  try {
-    derived = derive_loci_files(m, mechanism_path, dir, "analyze");
-  } catch (const std::invalid_argument& e) {
-    loci.note = std::string("no Type II loci: ") + e.what();
-    return loci;
-  }
-  loci.case1 = lc::Type2Locus::from_table(derived.case1);
-  loci.case2 = lc::Type2Locus::from_table(derived.case2);
-  loci.files = derived.files;
-  loci.source = "derived exactly from the mechanism file's rationals (as pmloci derive)";
-  return loci;
-}
-
 /// Exact Grassmann classification of the actuated lines at exactly this double pose.
 Json classify_exactly(const g::Mechanism& m, const g::Pose& pose) {
   const ex::ExactPoseAnalysis a = ex::analyze_exact_pose(m, ex::to_exact(pose.p), ex::to_exact(pose.Q));
@@ -409,7 +370,7 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
   report.add_file("analysis.json", "inputs, units and per-pose results");
 
   // Loci.
-  const Loci loci = load_or_derive_loci(m, in.mechanism_path, dir);
+  const Type2Loci loci = load_or_derive_loci(m, in.mechanism_path, dir, "analyze", true);
   results.loci_json["source"] = loci.source;
   if (!loci.note.empty()) results.loci_json["note"] = loci.note;
   Json files = Json::array();
@@ -436,19 +397,8 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
   std::ostringstream summary;
   std::optional<g::Pose> pose_5a;
   if (!heights.empty()) {
-    pl::LocusScene sections;
-    sections.layers.push_back(pl::workspace_section_layer(shells, heights));
-    const std::string label1 = "Type II, case 1 (theta2, theta3 actuated): 5a conic";
-    const std::string label2 = "Type II, case 2 (theta1, dtheta3 actuated)";
-    if (loci.case1) {
-      sections.layers.push_back(pl::locus_section_layer(loci.case1->at_orientation(Q), shells,
-                                                        heights, label1, "#d62728"));
-    }
-    if (loci.case2) {
-      sections.layers.push_back(pl::locus_section_layer(loci.case2->at_orientation(Q), shells,
-                                                        heights, label2, "#1f77b4"));
-      sections.layers.back().dash_type = 2;  // visible where it runs along the case-1 conic
-    }
+    const std::string label1 = kCase1Label, label2 = kCase2Label;
+    const pl::LocusScene sections = type2_sections_scene(loci, shells, Q, heights, true, true);
     const pl::SceneSectionsFigure f = pl::plot_scene_sections(
         sections, heights, dir, "sections", m.name + "   " + title_orientation);
     add_figure(report, results, "sections",
@@ -474,11 +424,11 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
     const pl::SceneLayer workspace3d = pl::workspace_section_layer(shells, stack, 120);
     int n3d = 0;
     for (const auto& [locus, label, colour, caption] :
-         {std::tuple{&loci.case1, label1, std::string("#d62728"),
+         {std::tuple{&loci.case1, label1, std::string(kCase1Colour),
                      std::string("Type II locus of case 1 (the 5a cylinder (4.17)) inside the "
                                  "workspace, drawn by 12 z-sections, with the workspace "
                                  "boundary sections, as Figs. 4.3-4.5. Lengths in mm.")},
-          std::tuple{&loci.case2, label2, std::string("#1f77b4"),
+          std::tuple{&loci.case2, label2, std::string(kCase2Colour),
                      std::string("Type II locus of case 2 (S'_Q = 0) inside the workspace, drawn "
                                  "by 12 z-sections, with the workspace boundary sections, as "
                                  "Fig. 4.8. Lengths in mm.")}}) {
@@ -650,6 +600,63 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
                "Leg-length workspace volume V(theta, psi) at phi = " + number_text(e.phi * deg) +
                    " deg: surface and map, maximum marked.",
                f.svg, f.png, f.script, f.data);
+  }
+
+  // Workspace at constant (x, y, psi) = (0, 0, psi) of section 3.4 and V2 (3.21), as Fig. 3.8:
+  // psi = phi_av of (3.14) at the default orientation (as pmloci workspace --coupled), else the
+  // psi of the figures' orientation in the modified Euler angles (3.17).
+  {
+    double psi = 0.0;
+    std::string psi_origin;
+    if (in.default_orientation) {
+      psi = default_phi_av(m);
+      psi_origin = m.family ? "phi_av of (3.14)" : "0 (no phi_av: not of the equilateral family)";
+    } else {
+      psi = g::modified_euler_from_rotation(Q).angles.psi;
+      psi_origin = "psi of the figures' orientation in the modified Euler angles (3.17)";
+    }
+    lc::CoupledOptions co;  // thesis resolution: n_phi = 61, n_theta = 60, n_z = 150
+    co.det_j_sign = m.actuated_count() == 6;
+    const lc::CoupledWorkspace w = lc::coupled_workspace(m, 0.0, 0.0, psi, co);
+    const double fa = out_angle(1.0, in.context.units);
+    report.add_section(
+        "Workspace at constant (x, y, psi)",
+        "Section 3.4: the reachable (z, phi, theta) at x = y = 0 and psi = " +
+            number_text(psi * fa) + " " + ang + " (" + psi_origin +
+            "), modified Euler angles (3.17), constraints (3.3), (3.4), (3.7), (3.8)" +
+            (co.det_j_sign ? " and the sign of det J (3.19)" : " (det J sign not applied: the "
+                                                                 "mechanism does not have 6 "
+                                                                 "actuated joints)") +
+            ", thesis resolution n_phi = 61, n_theta = 60, n_z = 150.");
+    Json coupled = {{"x", 0.0}, {"y", 0.0}, {"psi", psi * fa}, {"psi_origin", psi_origin},
+                    {"det_j_sign", co.det_j_sign}, {"empty", w.empty}};
+    if (w.empty || w.sections.size() < 2) {
+      report.add_text("The workspace at constant (x, y, psi) is empty (no feasible z at "
+                      "theta = 0): no figure.");
+    } else {
+      pl::CoupledFigureOptions fo;
+      fo.angle_unit = in.context.units.angle;
+      const pl::CoupledWorkspaceFigure f =
+          pl::plot_coupled_workspace(w, dir, "coupled_workspace", m.name, fo);
+      add_figure(report, results, "coupled_workspace",
+                 "Workspace at constant (x, y, psi) in cylindrical coordinates (X, Y) = "
+                 "(theta cos phi, theta sin phi) [" + ang + "], height z [mm], as Fig. 3.8: (a) "
+                 "the boundary surface with " + std::to_string(f.highlighted.size()) +
+                     " z-sections marked, (b) top view with those sections coloured by the active "
+                     "constraint. V2 (3.21) = " + number_text(w.volume) + " m rad^2 (polygon "
+                     "integral " + number_text(w.volume_polygon) + "), z from " +
+                     length_text(w.z_min, in.context) + " to " + length_text(w.z_max, in.context) +
+                     " " + len + ", largest theta " + number_text(w.max_theta * fa) + " " + ang +
+                     ".",
+                 f.svg, f.png, f.script, f.data);
+      coupled["volume_m_rad2"] = w.volume;
+      coupled["volume_polygon_m_rad2"] = w.volume_polygon;
+      coupled["z_min"] = out_length(w.z_min, in.context.units);
+      coupled["z_max"] = out_length(w.z_max, in.context.units);
+      coupled["max_theta"] = w.max_theta * fa;
+      coupled["planes"] = w.sections.size();
+    }
+    results.coupled_json = coupled;
   }
 
   // CAD meshes at the figures' orientation: `pmloci export` with a tolerance relative to the
@@ -843,6 +850,7 @@ void run_analyze(const AnalyzeOptions& options) {
   }
   root["type2_loci"] = figures.loci_json;
   root["figures"] = figures.figures_json;
+  root["coupled_workspace"] = figures.coupled_json;
   root["report"] = "index.html";
   write_file_atomically((fs::path(stage.path()) / "analysis.json").string(), root.dump(2) + "\n");
   // Every link of the report must resolve inside DIR before anything is moved there.
@@ -870,8 +878,9 @@ void add_analyze_command(CLI::App& app) {
       "Grassmann classification of each reachable pose) and prints a table. Also writes the "
       "Type II locus equations of both actuation cases (LaTeX, C++, CAS text), the figures "
       "(workspace z-sections with both loci, 3-D view, top view at a pose of condition 5a, "
-      "conic type map, dexterity map, workspace volume over (theta, psi)) as SVG and PNG with "
-      "their gnuplot scripts and data, and DIR/index.html linking everything; the figures use "
+      "conic type map, dexterity map, workspace volume over (theta, psi), the workspace at "
+      "constant (x, y, psi) = (0, 0, phi_av) of section 3.4 with V2 as Fig. 3.8) as SVG and PNG "
+      "with their gnuplot scripts and data, and DIR/index.html linking everything; the figures use "
       "--orientation, else (10,10,10) deg. Without a mechanism file it uses the prototype of "
       "Table 3.1.");
   sub->add_option("MECH.json", options->mechanism,

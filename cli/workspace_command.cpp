@@ -19,6 +19,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/type2_figures.hpp"
 #include "geometry/exact/exact_shell_section.hpp"
 #include "geometry/orientation.hpp"
 #include "loci/constrained_workspace.hpp"
@@ -48,13 +49,6 @@ struct WorkspaceOptions {
   std::string out = "pmloci-workspace";
   CommonOptions common;
 };
-
-/// phi_av of (3.14) for an equilateral mechanism, 0 otherwise [rad].
-double default_phi(const geometry::Mechanism& m) {
-  if (!m.family) return 0.0;
-  const double phi = loci::phi_average(m.family->b, m.family->r, m.family->alpha1);
-  return std::isnan(phi) ? 0.0 : phi;
-}
 
 /// Parses --constraints: a comma list of constraint names or equation numbers and the presets
 /// thesis (3.3, 3.4, 3.7, 3.8, 3.10, 3.11) and mechanical (3.3, 3.4, 3.7, 3.8), e.g.
@@ -121,7 +115,7 @@ void make_out_dir(const std::string& dir) {
 void run_constant_orientation(const WorkspaceOptions& o, const Context& context) {
   const geometry::Units& u = context.units;
   const std::string len = length_name(u), ang = angle_name(u);
-  geometry::EulerAngles e{default_phi(context.mechanism), 0.0, 0.0};
+  geometry::EulerAngles e{default_phi_av(context.mechanism), 0.0, 0.0};
   if (!o.orientation.empty()) e = parse_orientation(o.orientation, "--orientation", context).angles;
   const Eigen::Matrix3d Q = rotation_from_angles(e, context.euler);
   loci::ConstraintSet set = parse_constraints(o.constraints);
@@ -221,7 +215,7 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
   const std::string len = length_name(u), ang = angle_name(u);
   const std::vector<double> xy = parse_number_list(o.xy, 2, "--xy", "x,y in " + len);
   const double x = in_length(xy[0], u), y = in_length(xy[1], u);
-  const double psi = o.psi.empty() ? default_phi(context.mechanism)
+  const double psi = o.psi.empty() ? default_phi_av(context.mechanism)
                                    : in_angle(parse_number(o.psi, "--psi", "an angle in " + ang), u);
   loci::CoupledOptions co;
   if (!o.resolution.empty()) {
@@ -303,7 +297,7 @@ void run_shells(const WorkspaceOptions& o, const Context& context) {
     throw usage_error("--shells: --constraints, --resolution, --mode, --march-step and --tolerance "
                       "do not apply (the shells are the leg-length limits (3.3) alone)");
   }
-  geometry::EulerAngles e{default_phi(context.mechanism), 0.0, 0.0};
+  geometry::EulerAngles e{default_phi_av(context.mechanism), 0.0, 0.0};
   if (!o.orientation.empty()) e = parse_orientation(o.orientation, "--orientation", context).angles;
   const Eigen::Matrix3d Q = rotation_from_angles(e, context.euler);
   std::vector<geometry::exact::ShellSphere> shells;

@@ -2,11 +2,9 @@
 // cli/report.hpp): run the executable on the prototype, check every output and every link; the
 // library is the oracle for the numbers.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -18,10 +16,14 @@
 #include "cli/report.hpp"
 #include "geometry/mechanism_io.hpp"
 #include "geometry/orientation.hpp"
+#include "loci/coupled_workspace.hpp"
 #include "loci/type2_locus.hpp"
 #include "tests/plotting/figure_checks.hpp"
+#include "tests/cli/cli_test_support.hpp"
 
 namespace {
+
+using namespace pmloci::cli::test;  // TempDir, RunResult, run_cli, read_text, ...
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -30,63 +32,12 @@ namespace pt = pmloci::plotting::test;
 const std::string kPrototype = PMLOCI_DATA_DIR "/mechanisms/prototype_table_3_1.json";
 constexpr double kDeg = M_PI / 180.0;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-class TempDir {
- public:
-  TempDir() {
-    std::string name = (fs::temp_directory_path() / "pmloci_analyze_test_XXXXXX").string();
-    std::vector<char> buffer(name.begin(), name.end());
-    buffer.push_back('\0');
-    if (::mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = buffer.data();
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-CliRun run_cli(const std::vector<std::string>& args, const TempDir& capture) {
-  std::string command = quote(PMLOCI_CLI_PATH);
-  for (const std::string& a : args) command += " " + quote(a);
-  const fs::path out = capture / "stdout.txt", err = capture / "stderr.txt";
-  command += " >" + quote(out.string()) + " 2>" + quote(err.string());
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.exit_code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  r.out = pt::read_file(out.string());
-  r.err = pt::read_file(err.string());
-  return r;
-}
-
-std::string describe(const CliRun& r) {
-  return "exit " + std::to_string(r.exit_code) + "\nstdout:\n" + r.out.substr(0, 3000) +
-         "\nstderr:\n" + r.err;
-}
-
 /// The prototype's output, computed once for the whole suite (one run takes a few seconds).
 class AnalyzeOutput : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    run_ = new CliRun(run_cli({"analyze", "--out", (*dir_ / "out").string()}, *dir_));
+    run_ = new RunResult(run_cli({"analyze", "--out", (*dir_ / "out").string()}));
   }
   static void TearDownTestSuite() {
     delete run_;
@@ -94,20 +45,20 @@ class AnalyzeOutput : public ::testing::Test {
   }
   static fs::path out() { return *dir_ / "out"; }
   static TempDir* dir_;
-  static CliRun* run_;
+  static RunResult* run_;
 };
 TempDir* AnalyzeOutput::dir_ = nullptr;
-CliRun* AnalyzeOutput::run_ = nullptr;
+RunResult* AnalyzeOutput::run_ = nullptr;
 
 TEST_F(AnalyzeOutput, ExitsZeroAndKeepsTheTable) {
   ASSERT_EQ(run_->exit_code, 0) << describe(*run_);
   EXPECT_NE(run_->out.find("x[mm]"), std::string::npos);
   EXPECT_NE(run_->out.find("24 poses"), std::string::npos);
   EXPECT_NE(run_->out.find("report: "), std::string::npos);
-  // Nothing but DIR and the captured streams next to it: the staging directory is gone.
+  // Nothing but DIR: the staging directory is gone.
   std::set<std::string> names;
   for (const auto& e : fs::directory_iterator(dir_->path())) names.insert(e.path().filename());
-  EXPECT_EQ(names, (std::set<std::string>{"out", "stdout.txt", "stderr.txt"}));
+  EXPECT_EQ(names, (std::set<std::string>{"out"}));
 }
 
 // Oracle: the files on disk. Every figure listed in analysis.json has its SVG (well formed,
@@ -117,7 +68,7 @@ TEST_F(AnalyzeOutput, EveryFigureIsComplete) {
   const json j = json::parse(pt::read_file((out() / "analysis.json").string()));
   const std::set<std::string> expected = {"sections",  "surface3d_case1", "surface3d_case2",
                                           "conic_map", "top_view",        "dexterity",
-                                          "workspace_volume"};
+                                          "workspace_volume", "coupled_workspace"};
   std::set<std::string> keys;
   for (const auto& [key, files] : j["figures"].items()) {
     keys.insert(key);
@@ -142,6 +93,35 @@ TEST_F(AnalyzeOutput, EveryFigureIsComplete) {
   EXPECT_NE(sections.find("case 1"), std::string::npos);
   EXPECT_NE(sections.find("case 2"), std::string::npos);
   EXPECT_EQ(pt::png_info((out() / "sections.png").string()).width, 1260u);
+}
+
+// Oracle: loci::coupled_workspace at the report's setting, (x, y, psi) = (0, 0, phi_av) with
+// phi_av = 0 for the prototype (alpha1 = 0), thesis resolution: V2 in analysis.json; the
+// figure (Fig. 3.8) is linked from index.html and its title carries V2.
+TEST_F(AnalyzeOutput, CoupledWorkspaceFigureIsLinked) {
+  ASSERT_EQ(run_->exit_code, 0) << describe(*run_);
+  const json j = json::parse(pt::read_file((out() / "analysis.json").string()));
+  const json& c = j["coupled_workspace"];
+  ASSERT_FALSE(c["empty"].get<bool>());
+  const pmloci::geometry::Mechanism m = pmloci::geometry::load_mechanism(kPrototype);
+  const pmloci::loci::CoupledWorkspace w = pmloci::loci::coupled_workspace(m, 0, 0, 0);
+  EXPECT_EQ(c["psi"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(c["volume_m_rad2"].get<double>(), w.volume);
+  EXPECT_EQ(c["planes"].get<std::size_t>(), w.sections.size());
+  EXPECT_EQ(j["figures"]["coupled_workspace"]["png"], "coupled_workspace.png");
+  const std::string html = pt::read_file((out() / "index.html").string());
+  std::set<std::string> linked;
+  for (const std::string& l : pmloci::cli::html_links(html)) linked.insert(l);
+  for (const char* f : {"coupled_workspace.svg", "coupled_workspace.png", "coupled_workspace.gp",
+                        "coupled_workspace.dat"}) {
+    EXPECT_EQ(linked.count(f), 1u) << f;
+  }
+  EXPECT_NE(html.find("Workspace at constant (x, y, psi)"), std::string::npos);
+  const std::string svg = pt::read_file((out() / "coupled_workspace.svg").string());
+  char v2[64];
+  std::snprintf(v2, sizeof v2, "V2 (3.21) = %.4g m rad^2", w.volume);
+  EXPECT_NE(svg.find(v2), std::string::npos) << v2;
+  EXPECT_EQ(pt::count_of(svg, "X = theta cos(phi) [deg]"), 2u);
 }
 
 // Oracle: the report's own links and the directory listing: every href/src resolves inside
@@ -203,20 +183,20 @@ TEST(AnalyzeCli, BadOrientationLeavesNothing) {
   TempDir dir;
   const fs::path out = dir / "out";
   for (const std::string bad : {"1,2", "a,b,c", "10,nan,0"}) {
-    const CliRun r = run_cli({"analyze", "--out", out.string(), "--orientation", bad}, dir);
+    const RunResult r = run_cli({"analyze", "--out", out.string(), "--orientation", bad});
     EXPECT_EQ(r.exit_code, 2) << describe(r);
     EXPECT_NE(r.err.find("--orientation"), std::string::npos) << describe(r);
     EXPECT_TRUE(r.out.empty()) << describe(r);
     EXPECT_FALSE(fs::exists(out));
     std::set<std::string> names;
     for (const auto& e : fs::directory_iterator(dir.path())) names.insert(e.path().filename());
-    EXPECT_EQ(names, (std::set<std::string>{"stdout.txt", "stderr.txt"})) << bad;
+    EXPECT_TRUE(names.empty()) << bad;
   }
 }
 
 TEST(AnalyzeCli, NoFiguresWritesAnalysisOnly) {
   TempDir dir;
-  const CliRun r = run_cli({"analyze", "--out", (dir / "o").string(), "--no-figures"}, dir);
+  const RunResult r = run_cli({"analyze", "--out", (dir / "o").string(), "--no-figures"});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir / "o")) names.push_back(e.path().filename());

@@ -20,8 +20,11 @@
 #include "loci/coupled_workspace.hpp"
 #include "loci/design_sweep.hpp"
 #include "loci/shell_workspace.hpp"
+#include "tests/cli/cli_test_support.hpp"
 
 namespace {
+
+using namespace pmloci::cli::test;  // TempDir, RunResult, run_cli, read_text, ...
 
 namespace fs = std::filesystem;
 namespace g = pmloci::geometry;
@@ -32,60 +35,10 @@ const std::string kOptimum1 = PMLOCI_DATA_DIR "/mechanisms/optimum_1_constant_or
 const std::string kOptimum2 = PMLOCI_DATA_DIR "/mechanisms/optimum_2_coupled_table_3_2.json";
 constexpr double kDeg = M_PI / 180.0;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-class TempDir {
- public:
-  TempDir() {
-    std::string name = (fs::temp_directory_path() / "pmloci_ws_cli_XXXXXX").string();
-    std::vector<char> buf(name.begin(), name.end());
-    buf.push_back('\0');
-    if (::mkdtemp(buf.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = buf.data();
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-RunResult run_cli(const std::vector<std::string>& args, const TempDir& dir) {
-  std::string cmd = quote(PMLOCI_CLI_PATH);
-  for (const std::string& a : args) cmd += " " + quote(a);
-  const fs::path out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
-  cmd += " >" + quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
-
 TEST(WorkspaceCli, V1MatchesTheLibraryAndWritesBoundaryPoints) {
   TempDir dir;
   const std::string out = (dir.path() / "ws").string();
-  const RunResult r = run_cli({"workspace", kOptimum1, "--resolution", "31,21", "--out", out}, dir);
+  const RunResult r = run_cli({"workspace", kOptimum1, "--resolution", "31,21", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(read_text(fs::path(out) / "workspace.json"));
   const g::Mechanism m = g::load_mechanism(kOptimum1);
@@ -110,7 +63,7 @@ TEST(WorkspaceCli, ConstraintPresetsCombineWithNamesAndEquationNumbers) {
   TempDir dir;
   const std::string out = (dir.path() / "ws").string();
   const RunResult r = run_cli({"workspace", kOptimum1, "--constraints", "mechanical,3.11,det_j_sign",
-                               "--resolution", "11,9", "--out", out}, dir);
+                               "--resolution", "11,9", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(read_text(fs::path(out) / "workspace.json"));
   const std::vector<std::string> on = j["constraints"].get<std::vector<std::string>>();
@@ -124,7 +77,7 @@ TEST(WorkspaceCli, CoupledV2MatchesTheLibrary) {
   TempDir dir;
   const std::string out = (dir.path() / "cw").string();
   const RunResult r = run_cli({"workspace", kOptimum2, "--coupled", "--xy", "0,0", "--psi", "1.6",
-                               "--resolution", "13,30", "--out", out}, dir);
+                               "--resolution", "13,30", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(read_text(fs::path(out) / "coupled.json"));
   l::CoupledOptions o;
@@ -159,7 +112,7 @@ TEST(WorkspaceCli, BadInputExitsTwoNamingTheOption) {
       {{"sweep", kOptimum1, "--alpha1", "45", "--r", "400", "--range", "0:9", "--out", out + ".csv"}, "--range"},
   };
   for (const Case& c : cases) {
-    const RunResult r = run_cli(c.args, dir);
+    const RunResult r = run_cli(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.option << ": " << r.err;
     EXPECT_NE(r.err.find(c.option), std::string::npos) << r.err;
   }
@@ -174,7 +127,7 @@ TEST(WorkspaceCli, ShellsWritesExactSectionsAndTheVolume) {
   const std::string out = (dir.path() / "sh").string();
   const std::string mech = PMLOCI_DATA_DIR "/mechanisms/figure_b207_r300.json";
   const RunResult r = run_cli({"workspace", mech, "--shells", "--orientation", "10,30,30", "--z",
-                               "225,300,2000", "--out", out}, dir);
+                               "225,300,2000", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(read_text(fs::path(out) / "shell_sections.json"));
   const std::vector<l::LegShell> shells =
@@ -217,7 +170,7 @@ TEST(WorkspaceCli, ShellsWritesExactSectionsAndTheVolume) {
   EXPECT_NE(r.out.find("exact sections"), std::string::npos);
   // Default heights: five inside the z range.
   const std::string out2 = (dir.path() / "sh2").string();
-  const RunResult r2 = run_cli({"workspace", mech, "--shells", "--out", out2}, dir);
+  const RunResult r2 = run_cli({"workspace", mech, "--shells", "--out", out2});
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_EQ(json::parse(read_text(fs::path(out2) / "shell_sections.json"))["sections"].size(), 5u);
 }
@@ -233,7 +186,7 @@ TEST(WorkspaceCli, ShellsBadZExitsTwoAndWritesNothing) {
     std::vector<std::string> all = {"workspace", mech};
     all.insert(all.end(), args.begin(), args.end());
     all.insert(all.end(), {"--out", out});
-    const RunResult r = run_cli(all, dir);
+    const RunResult r = run_cli(all);
     EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
     EXPECT_NE(r.err.find("--"), std::string::npos) << r.err;
     if (args.size() >= 2 && args[args.size() - 2] == "--z") {
@@ -250,11 +203,11 @@ TEST(SweepCli, CsvAndJsonMatchTheLibraryAndRangesMerge) {
                                            "--r", "480:520:2", "--resolution", "31,21"};
   std::vector<std::string> a = common;
   a.insert(a.end(), {"--out", csv, "--threads", "2"});
-  const RunResult r1 = run_cli(a, dir);
+  const RunResult r1 = run_cli(a);
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   std::vector<std::string> b = common;
   b.insert(b.end(), {"--out", js, "--range", "1:3", "--threads", "1"});
-  const RunResult r2 = run_cli(b, dir);
+  const RunResult r2 = run_cli(b);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   l::SweepSpec s;
   s.base = g::load_mechanism(kOptimum1);
@@ -309,8 +262,7 @@ TEST(SweepCli, FigureHoldsTheSweptVolumes) {
   const std::string csv = (dir.path() / "s.csv").string();
   const fs::path fig = dir.path() / "fig";
   const RunResult r = run_cli({"sweep", kOptimum1, "--alpha1", "30:50:3", "--r", "460:520:3",
-                               "--resolution", "19,13", "--out", csv, "--figure", fig.string()},
-                              dir);
+                               "--resolution", "19,13", "--out", csv, "--figure", fig.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(fig / "sweep_v1.svg"));
   ASSERT_TRUE(fs::exists(fig / "sweep_v1.png"));
@@ -348,8 +300,7 @@ TEST(SweepCli, FigureHoldsTheSweptVolumes) {
     EXPECT_TRUE(found) << "volume " << v << " not in the figure data";
   }
   const RunResult bad = run_cli({"sweep", kOptimum1, "--alpha1", "30:50:3", "--r", "460:520:3",
-                                 "--alpha2", "0:10:2", "--out", csv, "--figure", fig.string()},
-                                dir);
+                                 "--alpha2", "0:10:2", "--out", csv, "--figure", fig.string()});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--figure"), std::string::npos) << bad.err;
 }
