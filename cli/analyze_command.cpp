@@ -669,9 +669,10 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
                        "Binary STL in " + len + " at " + orientation_text + ", tolerance " +
                            number_text(tolerance * scale) + " " + len +
                            " (Mesh_3 facet distance; " + number_text(kReportMeshRelativeTolerance) +
-                           " of the workspace box diagonal), clipped to the workspace; every "
-                           "vertex projected onto its surface. For other tolerances, formats or "
-                           "a box: pmloci export.");
+                           " of the workspace box diagonal); the loci clipped to the workspace, "
+                           "the workspace cut by z >= 0 (3.8) with its sharp edges protected; "
+                           "every other vertex projected onto its surface. For other tolerances, "
+                           "formats or a box: pmloci export.");
     Json meshes = Json::array();
     for (const std::string what : {"locus1", "locus2", "workspace"}) {
       CadMeshRequest request;

@@ -4,10 +4,13 @@
 /// --format stl|stl-ascii|obj|ply|ply-binary|off --out FILE`: a CAD mesh of a Type II locus
 /// surface (thesis, sections 4.2.8 and 4.3.5) or of the leg-length workspace boundary at a fixed
 /// orientation, by the CGAL mesher of geometry/exact/surface_mesh.hpp on the implicit functions of
-/// loci/locus_surfaces.hpp. Coordinates in the length unit (default: the mechanism file's).
+/// loci/locus_surfaces.hpp; the workspace mesh is cut by the floor z >= --z-floor (default 0) and
+/// its sharp edges are protected (Mesh_3 polyline features). Coordinates in the length unit
+/// (default: the mechanism file's).
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -35,6 +38,7 @@ struct ExportOptions {
   std::string tolerance;
   std::string facet_angle = "25";
   std::string facet_size;
+  std::string z_floor = "0";
   std::string format;
   std::string out;
   CommonOptions common;
@@ -118,6 +122,15 @@ void run(const ExportOptions& o) {
   if ((clip == "box" || clip == "both") && !has_box) {
     throw usage_error("--clip " + clip + ": needs --box xmin,xmax,ymin,ymax,zmin,zmax");
   }
+  double z_floor = -std::numeric_limits<double>::infinity();
+  if (o.z_floor != "none") {
+    z_floor = in_length(parse_number(o.z_floor, "--z-floor", "a height in " + len + " or none"),
+                        context.units);
+    if (!std::isfinite(z_floor)) {
+      throw usage_error("--z-floor: expected a finite height in " + len + " or none; got \"" +
+                        o.z_floor + "\"");
+    }
+  }
   if (o.what == "workspace" && clip == "box") {
     throw usage_error("--clip box: the workspace is always clipped to itself; use both or "
                       "workspace");
@@ -128,6 +141,7 @@ void run(const ExportOptions& o) {
   request.Q = Q;
   if (has_box) request.box = user_box;
   request.clip = clip;
+  request.z_floor = z_floor;
   request.options = mo;
   const ex::SurfaceMeshResult result = mesh_for_cad(context.mechanism, request);
   const double scale = 1.0 / geometry::metres_per(context.units.length);
@@ -136,7 +150,10 @@ void run(const ExportOptions& o) {
       o.what, len, mo.tolerance * scale, context.mechanism.name,
       "(" + fixed(a[0]) + ", " + fixed(a[1]) + ", " + fixed(a[2]) + ") " +
           angle_name(context.units) + ", " + euler_name(context.euler) + " Euler angles",
-      clip + (has_box ? " (box " + o.box + " " + len + ")" : ""));
+      clip + (has_box ? " (box " + o.box + " " + len + ")" : "") +
+          (o.what == "workspace"
+               ? (o.z_floor == "none" ? ", no floor" : ", z >= " + o.z_floor + " " + len)
+               : ""));
   write_file_atomically(o.out, ex::write_mesh(result.mesh, format, scale, comments));
   const ex::MeshQuality& q = result.quality;
   std::cout << "pmloci export: wrote " << o.out << " (" << ex::to_string(format) << ", " << len
@@ -153,6 +170,14 @@ void run(const ExportOptions& o) {
             << "\n";
   if (q.triangles == 0) {
     std::cout << "pmloci export: the surface does not meet the region (empty mesh)\n";
+  } else if (o.what == "workspace") {
+    if (result.repairs.features_dropped) {
+      std::cout << "pmloci export: sharp edges NOT protected (Mesh_3 stalled on them; meshed "
+                   "without protection)\n";
+    } else {
+      std::cout << "pmloci export: sharp edges protected (" << result.repairs.feature_vertices
+                << " vertices on them)\n";
+    }
   }
 }
 
@@ -162,8 +187,14 @@ ex::SurfaceMeshResult mesh_for_cad(const geometry::Mechanism& m, const CadMeshRe
   const std::vector<loci::LegShell> shells = loci::leg_shells(m, request.Q);
   const bool use_workspace = request.clip != "box";
   const bool use_box = request.clip != "workspace" && request.box.has_value();
+  // The floor cuts the workspace mesh only: the loci are clipped to the shells (clipping them
+  // by the floor as well made CGAL 5.5's experimental remove_almost_degenerate_faces crash in the
+  // border cleanup of the case-2 locus at (10, 10, 10) deg, 2 mm).
+  const bool use_floor =
+      request.what == "workspace" && use_workspace && std::isfinite(request.z_floor);
   loci::AxisBox region_box = use_workspace ? loci::shell_workspace_bounds(shells) : *request.box;
   if (use_workspace && use_box) region_box = loci::intersect_boxes(region_box, *request.box);
+  if (use_floor) region_box.min.z() = std::max(region_box.min.z(), request.z_floor);
   for (int k = 0; k < 3; ++k) {
     if (!(region_box.min[k] < region_box.max[k])) return {};
   }
@@ -172,10 +203,17 @@ ex::SurfaceMeshResult mesh_for_cad(const geometry::Mechanism& m, const CadMeshRe
                               region_box.max + Eigen::Vector3d::Constant(margin)};
   std::vector<loci::ImplicitFunction> parts;
   if (use_workspace) parts.push_back(loci::shell_workspace_function(shells));
+  if (use_floor) parts.push_back(loci::z_floor_function(request.z_floor));
   if (use_box) parts.push_back(loci::box_function(*request.box));
   const loci::ImplicitFunction region = loci::intersection_function(parts);
   if (request.what == "workspace") {
-    return ex::mesh_region_boundary(region.value, region.gradient, bounds, request.options);
+    ex::SurfaceMeshOptions options = request.options;
+    if (request.protect_edges) {
+      options.features = loci::edge_polylines(loci::shell_workspace_edges(
+          shells, use_floor ? request.z_floor : -std::numeric_limits<double>::infinity(),
+          use_box ? request.box : std::nullopt, kFeatureChordFraction * options.tolerance));
+    }
+    return ex::mesh_region_boundary(region.value, region.gradient, bounds, options);
   }
   const loci::ActuationCase c =
       request.what == "locus1" ? loci::ActuationCase::case1 : loci::ActuationCase::case2;
@@ -229,6 +267,10 @@ void add_export_command(CLI::App& app) {
   sub->add_option("--facet-angle", o->facet_angle, "Lower bound of facet angles, deg (default 25)");
   sub->add_option("--facet-size", o->facet_size,
                   "Upper bound of facet size in the length unit (default: box diagonal / 25)");
+  sub->add_option("--z-floor", o->z_floor,
+                  "Floor of the workspace mesh (--what workspace) in the length unit: it is cut "
+                  "by z >= Z (default 0, the constraint z > 0 of (3.8)); none for the whole "
+                  "shell intersection. Loci are clipped to the shells only");
   sub->add_option("--format", o->format, "stl (binary), stl-ascii, obj, ply, ply-binary or off")
       ->required();
   sub->add_option("--out", o->out, "Output file")->required();

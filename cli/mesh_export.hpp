@@ -3,7 +3,11 @@
 /// The CAD meshes of `pmloci export`, shared with `pmloci analyze`: a Type II locus surface
 /// (sections 4.2.8, 4.3.5; loci/locus_surfaces.hpp) or the leg-length workspace boundary ((3.3))
 /// at a fixed orientation, clipped to the workspace and/or a box, meshed by the CGAL mesher of
-/// geometry/exact/surface_mesh.hpp. Everything in metres.
+/// geometry/exact/surface_mesh.hpp. The workspace mesh is the boundary of the intersection of the
+/// shells cut by the floor z >= z_floor (default 0: the constraint z > 0 of (3.8)), with its sharp
+/// edges (circles where two spheres, a sphere and the floor or a box face meet,
+/// loci::shell_workspace_edges) protected; the loci are clipped to the shells (no floor).
+/// Everything in metres.
 
 #include <optional>
 #include <string>
@@ -23,8 +27,18 @@ struct CadMeshRequest {
   Eigen::Matrix3d Q = Eigen::Matrix3d::Identity();  ///< the orientation
   std::optional<loci::AxisBox> box;   ///< a user box [m]
   std::string clip = "workspace";     ///< "workspace", "box" (loci only) or "both"
-  geometry::exact::SurfaceMeshOptions options;
+  /// The workspace mesh's floor [m] (what = workspace): it is cut by z >= z_floor; -infinity for
+  /// none (the whole shell intersection, its mirror image below the base included).
+  double z_floor = 0.0;
+  /// Protect the workspace's sharp edges (what = workspace): Mesh_3 polyline features sampled
+  /// with a chord error of kFeatureChordFraction x tolerance.
+  bool protect_edges = true;
+  geometry::exact::SurfaceMeshOptions options;  ///< options.features is filled in by mesh_for_cad
 };
+
+/// Chord error of the sampled sharp edges, relative to the mesh tolerance: the feature vertices
+/// lie within this fraction of the tolerance of the true edges.
+inline constexpr double kFeatureChordFraction = 1e-4;
 
 /// The mesh of `request` (empty when the region is empty or the surface misses it).
 /// @throws CliError (runtime failure) for locus1 when the platform plane is vertical

@@ -8,8 +8,12 @@
 ///   since S does not depend on z; case 2: the quintic S'_Q(x, y, z) = 0 of (4.38)-(4.42));
 /// - the leg-length workspace of (3.3), the intersection of the spherical shells of
 ///   shell_workspace.hpp, W(p) = max_i max(r_in,i - |p - c_i|, |p - c_i| - r_out,i) (< 0 inside);
-/// - an axis-aligned box B(p) = max_k max(min_k - p_k, p_k - max_k) (< 0 inside), and the
-///   intersection of regions as the max of their functions.
+/// - an axis-aligned box B(p) = max_k max(min_k - p_k, p_k - max_k) (< 0 inside), the floor
+///   z_floor - z (< 0 above the floor, the constraint z > 0 of (3.8) for z_floor = 0), and the
+///   intersection of regions as the max of their functions;
+/// - the sharp edges of the workspace (shells, optionally cut by the floor and a box): the
+///   curves where two of its boundary surfaces meet, as polylines for the feature protection of
+///   the mesher (geometry/exact/surface_mesh.hpp).
 ///
 /// The basis rows are affine in p (each direction h_i, u_i, s_i or k is affine in
 /// s_i = p + Q b_i - p_i0 and each moment is Q b_i x direction), so the basis matrix is
@@ -18,6 +22,7 @@
 /// Jacobi's formula det(M) tr(M^-1 dM)).
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -88,5 +93,76 @@ ImplicitFunction intersection_function(const std::vector<ImplicitFunction>& func
 
 /// The intersection of two boxes (min > max in some axis if they do not overlap).
 AxisBox intersect_boxes(const AxisBox& a, const AxisBox& b);
+
+/// The half-space above a horizontal floor: value z_floor - z [m] (< 0 above), gradient
+/// (0, 0, -1). Source: the constraint z > 0 of (3.8) for z_floor = 0.
+/// @throws std::invalid_argument unless z_floor is finite.
+ImplicitFunction z_floor_function(double z_floor);
+
+/// One smooth surface of the boundary of the clipped shell workspace.
+struct WorkspaceSurface {
+  enum class Kind {
+    outer_sphere,  ///< |p - c_i| = r_out,i (leg `index`)
+    inner_sphere,  ///< |p - c_i| = r_in,i (leg `index`)
+    floor,         ///< z = z_floor (`index` 0)
+    box_face       ///< a face of the box: `index` = 2 k + (0: p_k = min_k, 1: p_k = max_k)
+  };
+  Kind kind = Kind::outer_sphere;
+  int index = 0;
+  friend bool operator==(const WorkspaceSurface& a, const WorkspaceSurface& b) {
+    return a.kind == b.kind && a.index == b.index;
+  }
+};
+
+/// A sharp edge of the clipped shell workspace: a maximal arc of the curve where two boundary
+/// surfaces meet (a circle for sphere-sphere and sphere-plane pairs, a segment for two planes)
+/// along which every other constraint holds, sampled as a polyline [m].
+struct WorkspaceEdge {
+  WorkspaceSurface first, second;  ///< the two surfaces (first before second in the order of
+                                   ///< shell_workspace_edges)
+  /// The points, in order along the curve. A closed edge (a whole circle, no corner on it)
+  /// repeats its first point at the end; an open edge starts and ends at corners, bit-identical
+  /// to the ends of the other edges through the same corner.
+  std::vector<Eigen::Vector3d> points;
+  bool closed = false;
+  /// The supporting curve: circle centre, unit normal and radius (radius 0: a straight line
+  /// through `centre` along `normal`).
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double radius = 0.0;
+};
+
+/// The sharp edges of the region {r_in,i <= |p - c_i| <= r_out,i for every leg} ∩ {z >= z_floor}
+/// ∩ box (the leg-length workspace of (3.3) at a fixed orientation, cut by the floor of (3.8)
+/// and a box).
+///
+/// Algorithm: the boundary surfaces are the 2 n spheres, the floor (if z_floor is finite) and
+/// the 6 box faces (if a box is given). For every pair of them, their intersection curve in closed
+/// form (two spheres: the radical plane gives the circle's centre c_1 + a u, a = (d^2 + r_1^2 -
+/// r_2^2) / (2 d), and radius sqrt(r_1^2 - a^2); a sphere and a plane: the foot of the centre and
+/// sqrt(r^2 - h^2); two planes: their line); the points where a third surface crosses it are the
+/// corners, in closed form (on a circle, a cos t + b sin t + c = 0; on a line, a quadratic or
+/// linear equation). Each corner is computed once, from the first pair of its three surfaces (in
+/// the order above) that meets in a curve, and reused by every curve through it, so the edges
+/// meet exactly. The curve is split at its corners and an arc is an edge iff its midpoint
+/// satisfies every other constraint; arcs are sampled uniformly with a sagitta at most
+/// max_chord_error (segments: their two ends). Unbounded pieces of lines are never edges (the
+/// outer spheres bound the region).
+/// \note Degenerate contacts (tangent surfaces, four surfaces through one point) are not
+/// resolved: a tangency point is not a corner, and arcs shorter than 1e-12 of the sphere radii
+/// are dropped.
+/// @param shells the shells of leg_shells() [m]. @param z_floor the floor [m]; -infinity for
+/// none. @param box an optional clipping box [m]. @param max_chord_error bound of the distance
+/// between the polyline and the true curve [m], > 0.
+/// @return the edges, in a deterministic order; empty when the region is empty or smooth.
+/// @throws std::invalid_argument on an empty shell list, a NaN or +infinite floor, a box
+/// without min < max, or max_chord_error <= 0.
+std::vector<WorkspaceEdge> shell_workspace_edges(const std::vector<LegShell>& shells,
+                                                 double z_floor,
+                                                 const std::optional<AxisBox>& box,
+                                                 double max_chord_error);
+
+/// The points of every edge (the polylines of the mesher's feature protection) [m].
+std::vector<std::vector<Eigen::Vector3d>> edge_polylines(const std::vector<WorkspaceEdge>& edges);
 
 }  // namespace pmloci::loci

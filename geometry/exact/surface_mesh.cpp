@@ -4,6 +4,7 @@
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_domain_with_polyline_features_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -17,12 +18,22 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/refine_mesh_3.h>
 #include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 
@@ -35,9 +46,10 @@ namespace {
 namespace PMP = CGAL::Polygon_mesh_processing;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
-using Domain = CGAL::Labeled_mesh_domain_3<K>;
+using Domain = CGAL::Mesh_domain_with_polyline_features_3<CGAL::Labeled_mesh_domain_3<K>>;
 using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
-using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
+using C3t3 =
+    CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index>;
 using Criteria = CGAL::Mesh_criteria_3<Tr>;
 using Mesh = CGAL::Surface_mesh<Point>;
 using Labeling = std::function<int(const Eigen::Vector3d&)>;
@@ -66,6 +78,17 @@ constexpr double kCollapseFraction = 0.5;
 /// kBorderPasses passes.
 constexpr double kBorderMinAngleDeg = 5.0;
 constexpr int kBorderPasses = 5;
+/// Stall detection of Mesh_3's refinement when features are protected: it is stopped after
+/// max(kStallCalls, kStallCallsPerVertex x vertices at its start) consecutive calls of the label
+/// function without a new vertex (normal refinement inserts one every few hundred calls).
+constexpr std::size_t kStallCalls = 2000000;
+constexpr std::size_t kStallCallsPerVertex = 500;
+/// The vertex count is read every this many calls.
+constexpr std::size_t kStallCheckPeriod = 4096;
+/// Wall-clock limit [s] of Mesh_3's refinement with protected features: the manifold criterion
+/// can also loop without calling the label function at all; then the refinement is stopped
+/// after this time (the only non-deterministic decision of the mesher, taken only there).
+constexpr int kProtectedRefineSeconds = 30;
 /// Default facet_size: the bounding-box diagonal divided by this.
 constexpr double kDefaultSizeDivisor = 25.0;
 
@@ -87,6 +110,44 @@ void check_inputs(const MeshBounds& b, const SurfaceMeshOptions& o) {
                      "surface mesh: the bounding box must have finite min < max in axis "
                          << k << ", got [" << b.min[k] << ", " << b.max[k] << "]");
   }
+  PMLOCI_CHECK_ARG(std::isfinite(o.edge_size) && o.edge_size >= 0.0,
+                   "surface mesh: edge_size must be >= 0 (0: automatic), got " << o.edge_size);
+  for (std::size_t f = 0; f < o.features.size(); ++f) {
+    const Polyline& line = o.features[f];
+    const bool closed = line.size() >= 2 && line.front() == line.back();
+    PMLOCI_CHECK_ARG(line.size() >= (closed ? 4u : 2u),
+                     "surface mesh: features[" << f << "] must have >= 2 points (a closed "
+                         "polyline >= 4, its first point repeated), got " << line.size());
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const Eigen::Vector3d& p = line[i];
+      PMLOCI_CHECK_ARG(p.allFinite() && (p.array() >= b.min.array()).all() &&
+                           (p.array() <= b.max.array()).all(),
+                       "surface mesh: features[" << f << "][" << i << "] must be a finite point "
+                           "inside the bounding box, got (" << p.x() << ", " << p.y() << ", "
+                           << p.z() << ")");
+      PMLOCI_CHECK_ARG(i == 0 || p != line[i - 1], "surface mesh: features["
+                                                       << f << "] repeats point " << i);
+    }
+  }
+}
+
+/// Smallest circumradius of consecutive point triples of the features (infinity if straight).
+double min_feature_radius(const std::vector<Polyline>& features) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Polyline& line : features) {
+    const bool closed = line.front() == line.back();
+    const std::size_t n = closed ? line.size() - 1 : line.size();  // distinct points
+    const std::size_t triples = closed ? n : (n >= 3 ? n - 2 : 0);
+    for (std::size_t i = 0; i < triples; ++i) {
+      const Eigen::Vector3d& a = line[i];
+      const Eigen::Vector3d& b = line[(i + 1) % n];
+      const Eigen::Vector3d& c = line[(i + 2) % n];
+      const double twice_area = (b - a).cross(c - a).norm();
+      if (!(twice_area > 0.0)) continue;
+      best = std::min(best, (b - a).norm() * (c - b).norm() * (a - c).norm() / (2.0 * twice_area));
+    }
+  }
+  return best;
 }
 
 /// Newton projection onto S = 0 along grad S; returns false if it did not converge (the point
@@ -218,8 +279,54 @@ std::vector<Seed> grid_seeds(const LabelProblem& problem, const MeshBounds& box,
 MeshQuality measure(const Mesh& mesh, const ScalarField& S, const GradientField& grad,
                     bool closed_expected);
 
-SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
-                             const SurfaceMeshOptions& o) {
+/// Raises `stop` after `limit` unless destroyed before.
+class Watchdog {
+ public:
+  Watchdog(std::atomic<bool>& stop, std::chrono::seconds limit)
+      : thread_([this, &stop, limit] {
+          std::unique_lock<std::mutex> lock(mutex_);
+          if (!cv_.wait_for(lock, limit, [this] { return done_; })) {
+            stop.store(true, std::memory_order_release);
+          }
+        }) {}
+  ~Watchdog() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::thread thread_;  // last: starts after the members it uses
+};
+
+/// Counts the label calls during Mesh_3's refinement and raises `stop` when the triangulation
+/// has not grown for `window` calls (deterministic: it depends on the calls only).
+struct StallWatch {
+  const Tr* triangulation = nullptr;  ///< watched while set
+  std::size_t window = 0, calls = 0, quiet = 0, last_vertices = 0;
+  std::atomic<bool> stop{false};
+  void tick() {
+    if (triangulation == nullptr || ++calls % kStallCheckPeriod != 0) return;
+    const std::size_t n = triangulation->number_of_vertices();
+    if (n != last_vertices) {
+      last_vertices = n;
+      quiet = 0;
+    } else if ((quiet += kStallCheckPeriod) >= window) {
+      stop.store(true, std::memory_order_release);
+    }
+  }
+};
+
+SurfaceMeshResult run_mesher_once(const LabelProblem& problem, const MeshBounds& box,
+                                  const SurfaceMeshOptions& o) {
   check_inputs(box, o);
   const double diagonal = (box.max - box.min).norm();
   const double size = o.facet_size > 0.0 ? o.facet_size : diagonal / kDefaultSizeDivisor;
@@ -230,18 +337,37 @@ SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
     }
     return inner(p);
   };
+  const auto watch = std::make_shared<StallWatch>();
   Domain domain(
-      [label](const Point& p) { return label(to_eigen(p)); },
+      [label, watch](const Point& p) {
+        watch->tick();
+        return label(to_eigen(p));
+      },
       K::Iso_cuboid_3(to_point(box.min), to_point(box.max)),
       // Mesh_3's error bound is relative to the box diagonal (squared: diag^2 e^2 / 4).
       2.0 * o.tolerance * kIntersectionPrecision / diagonal);
+  double edge = o.edge_size;
+  if (!(edge > 0.0)) {
+    edge = std::min(size, std::sqrt(8.0 * min_feature_radius(o.features) * o.tolerance));
+  }
   using namespace CGAL::parameters;
-  Criteria criteria(facet_angle = o.facet_angle_deg, facet_size = size,
+  Criteria criteria(edge_size = edge, facet_angle = o.facet_angle_deg, facet_size = size,
                     facet_distance = o.tolerance);
 
   C3t3 c3t3;
   Tr& tr = c3t3.triangulation();
   const auto cwp = tr.geom_traits().construct_weighted_point_3_object();
+  if (!o.features.empty()) {
+    std::vector<std::vector<Point>> polylines;
+    for (const Polyline& line : o.features) {
+      std::vector<Point> points;
+      for (const Eigen::Vector3d& p : line) points.push_back(to_point(p));
+      polylines.push_back(std::move(points));
+    }
+    domain.add_features(polylines.begin(), polylines.end());
+    // Mesh_3's protection of the features (what make_mesh_3 does before its initial points).
+    CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria);
+  }
   const Eigen::Vector3d centre = 0.5 * (box.min + box.max);
   const Eigen::Vector3d half = 0.5 * (box.max - box.min);
   for (int c = 0; c < 8; ++c) {
@@ -263,14 +389,43 @@ SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
   // A region boundary is one patch: Mesh_3 refines until it is a manifold surface. The clipped
   // zero set has junction curves where three patches meet (edges with three facets), which the
   // manifold criterion would refine forever; its manifoldness is checked afterwards instead.
+  // With protected features, the manifold criterion may refine forever where the protecting
+  // balls impose a non-manifold configuration (it keeps re-evaluating facets it cannot refine,
+  // without inserting anything); the stall watch stops it, and the surface is meshed again
+  // without the features.
+  CGAL::Mesh_error_code error = CGAL::CGAL_MESH_3_NO_ERROR;
+  CGAL::parameters::internal::Mesh_3_options mesh_options;
+  if (!o.features.empty()) {
+    watch->triangulation = &tr;
+    watch->last_vertices = tr.number_of_vertices();
+    watch->window = std::max(kStallCalls, kStallCallsPerVertex * tr.number_of_vertices());
+    mesh_options.pointer_to_stop_atomic_boolean = &watch->stop;
+    mesh_options.pointer_to_error_code = &error;
+  }
+  std::optional<Watchdog> watchdog;
+  if (!o.features.empty()) {
+    watchdog.emplace(watch->stop, std::chrono::seconds(kProtectedRefineSeconds));
+  }
   if (problem.closed) {
-    CGAL::refine_mesh_3(c3t3, domain, criteria, no_perturb(), no_exude(), manifold());
+    CGAL::refine_mesh_3(c3t3, domain, criteria, no_perturb(), no_exude(), manifold(),
+                        mesh_options);
   } else {
-    CGAL::refine_mesh_3(c3t3, domain, criteria, no_perturb(), no_exude(), non_manifold());
+    CGAL::refine_mesh_3(c3t3, domain, criteria, no_perturb(), no_exude(), non_manifold(),
+                        mesh_options);
+  }
+  watchdog.reset();
+  watch->triangulation = nullptr;
+  if (error != CGAL::CGAL_MESH_3_NO_ERROR) {
+    SurfaceMeshOptions without = o;
+    without.features.clear();
+    SurfaceMeshResult again = run_mesher_once(problem, box, without);
+    again.repairs.features_dropped = true;
+    return again;
   }
 
   // Polygon soup of the kept patches, oriented from the lower label to the higher.
   std::vector<Point> points;
+  std::vector<bool> on_feature;
   std::vector<std::vector<std::size_t>> polygons;
   std::map<Tr::Vertex_handle, std::size_t> index;
   for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
@@ -301,6 +456,7 @@ SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
         // follows the (deterministic) facet iteration order.
         it = index.emplace(vh, points.size()).first;
         points.push_back(tr.point(vh).point());
+        on_feature.push_back(c3t3.in_dimension(vh) <= 1);
       }
       poly.push_back(it->second);
     }
@@ -309,7 +465,13 @@ SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
   // Projection onto the surface.
   // Vertices on the clipping boundary go to the curve S = 0, R = 0 (they may lie up to about a
   // facet size away from S = 0: Mesh_3 placed them on the boundary patch); the others to S = 0.
-  for (Point& p : points) {
+  // Vertices on the features stay on their polylines.
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (on_feature[k]) {
+      ++result.repairs.feature_vertices;
+      continue;
+    }
+    Point& p = points[k];
     Eigen::Vector3d q = to_eigen(p);
     bool ok = false;
     if (problem.region) {
@@ -328,6 +490,10 @@ SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
     if (!ok) ++result.repairs.unprojected_vertices;
     p = to_point(q);
   }
+  std::set<Point> feature_points;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (on_feature[k]) feature_points.insert(points[k]);
+  }
   const std::size_t n_points = points.size(), n_polygons = polygons.size();
   PMP::repair_polygon_soup(points, polygons);
   result.repairs.soup_repairs = (n_points - points.size()) + (n_polygons - polygons.size());
@@ -339,6 +505,26 @@ SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
   mesh.collect_garbage();
   result.repairs.degenerate_removed = faces_before - mesh.number_of_faces();
   result.repairs.non_manifold_split = PMP::duplicate_non_manifold_vertices(mesh);
+  if (problem.closed && !feature_points.empty() && mesh.number_of_faces() > 0) {
+    // Next to the protecting balls Mesh_3 leaves a few needles and caps (its refinement points
+    // would fall into the balls); collapse and flip them away, the feature vertices fixed.
+    // Edges between two feature vertices (the features' chains) are neither flipped nor
+    // collapsed.
+    auto fixed = mesh.add_property_map<Mesh::Vertex_index, bool>("v:pmloci_feature", false).first;
+    auto chain = mesh.add_property_map<Mesh::Edge_index, bool>("e:pmloci_feature", false).first;
+    for (const auto v : mesh.vertices()) fixed[v] = feature_points.count(mesh.point(v)) > 0;
+    for (const auto e : mesh.edges()) {
+      chain[e] = fixed[mesh.vertex(e, 0)] && fixed[mesh.vertex(e, 1)];
+    }
+    const std::size_t before = mesh.number_of_faces();
+    PMP::experimental::remove_almost_degenerate_faces(
+        mesh, std::cos(kCapAngleDeg * M_PI / 180.0), kNeedleRatio, kCollapseFraction * size,
+        CGAL::parameters::vertex_is_constrained_map(fixed).edge_is_constrained_map(chain));
+    mesh.collect_garbage();
+    result.repairs.almost_degenerate_removed = before - mesh.number_of_faces();
+    mesh.remove_property_map(fixed);
+    mesh.remove_property_map(chain);
+  }
   if (!problem.closed && mesh.number_of_faces() > 0) {
     // The curve projection leaves needles and caps along the border; collapse and flip them
     // away (vertices keep their projected positions; border vertices are not moved).
@@ -421,6 +607,32 @@ SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
   }
   result.quality = measure(mesh, problem.S, problem.grad, problem.closed);
   return result;
+}
+
+/// run_mesher_once, and with features a second chance without them when Mesh_3 fails on them: it
+/// can raise a CGAL error ("... is already inserted on surface", Refine_facets_3) after writing
+/// dump-bug.mesh and dump-bug.binary.cgal into the working directory; those files are removed
+/// again (unless they were there before).
+SurfaceMeshResult run_mesher(const LabelProblem& problem, const MeshBounds& box,
+                             const SurfaceMeshOptions& o) {
+  if (o.features.empty()) return run_mesher_once(problem, box, o);
+  check_inputs(box, o);
+  const std::array<const char*, 2> dumps{"dump-bug.mesh", "dump-bug.binary.cgal"};
+  std::array<bool, 2> existed{};
+  std::error_code ec;
+  for (std::size_t k = 0; k < dumps.size(); ++k) existed[k] = std::filesystem::exists(dumps[k], ec);
+  try {
+    return run_mesher_once(problem, box, o);
+  } catch (const CGAL::Failure_exception&) {
+    for (std::size_t k = 0; k < dumps.size(); ++k) {
+      if (!existed[k]) std::filesystem::remove(dumps[k], ec);
+    }
+  }
+  SurfaceMeshOptions without = o;
+  without.features.clear();
+  SurfaceMeshResult again = run_mesher_once(problem, box, without);
+  again.repairs.features_dropped = true;
+  return again;
 }
 
 Mesh to_cgal(const TriangleMesh& m) {

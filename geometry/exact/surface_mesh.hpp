@@ -8,6 +8,21 @@
 /// this module knows nothing of what they describe. The API is CGAL-free.
 ///
 /// Algorithm:
+/// 0. Sharp edges (SurfaceMeshOptions::features, optional): the domain is a
+///    CGAL::Mesh_domain_with_polyline_features_3 over the labeled domain, the polylines are its
+///    1-dimensional features (their shared end points its corners), and Mesh_3's protection
+///    (Protect_edges_sizing_field, the first step of make_mesh_3) covers them with protecting
+///    balls (weighted points) no farther apart than edge_size before anything else is inserted;
+///    the restricted Delaunay facets then have edges along the features, and the corner and
+///    curve vertices lie on the polylines. Where the protecting balls impose a non-manifold
+///    configuration, Mesh_3's manifold criterion loops forever (re-evaluating facets it cannot
+///    refine, inserting nothing): the refinement is stopped after max(2e6, 500 x vertices)
+///    consecutive calls of the label function without a new vertex (deterministic), or after
+///    30 s of wall-clock time (it can also loop without calling the label function: the only
+///    non-deterministic decision, taken only in that case), and the
+///    surface is meshed again without features (MeshRepairs::features_dropped); likewise when
+///    Mesh_3 raises a CGAL error on them ("already inserted on surface"; the dump-bug.* files it
+///    writes into the working directory first are removed again).
 /// 1. Labels: 0 outside the box and outside the region (or outside {F <= 0} for a region boundary), 1 where S < 0
 ///    inside, 2 where S >= 0 inside. Mesh_3 refines the restricted Delaunay triangulation of the
 ///    surfaces where the label changes with facet_angle, facet_size and facet_distance =
@@ -21,14 +36,17 @@
 ///    complete the triangulation. Nothing random: the same input gives the same mesh.
 /// 3. The facets of the selected surface patches, oriented from the lower label to the higher
 ///    (the locus: normals towards S > 0; a region boundary: outward), become a polygon soup;
-///    every vertex is projected onto the surface by Newton steps along grad S (step length
+///    every vertex off the features is projected onto the surface by Newton steps along grad S
+///    (the feature vertices stay on their polylines; step length
 ///    |S| / |grad S|, at most `tolerance` in total), the vertices on the clipping boundary onto
 ///    the curve where it meets the surface; PMP::repair_polygon_soup,
 ///    PMP::orient_polygon_soup and PMP::polygon_soup_to_polygon_mesh build the mesh;
 ///    PMP::remove_degenerate_faces and PMP::duplicate_non_manifold_vertices repair it,
 ///    PMP::experimental::remove_almost_degenerate_faces removes the needles and caps that the
 ///    curve projection leaves along the border of a clipped surface (what remains of folded or
-///    < 5 deg border faces is cut off: the border recedes by one triangle there), and
+///    < 5 deg border faces is cut off: the border recedes by one triangle there) and, on a
+///    closed surface with features, the few needles and caps Mesh_3 leaves next to the
+///    protecting balls (feature vertices and the edges between them fixed), and
 ///    PMP::is_outward_oriented decides the orientation of closed meshes.
 ///
 /// Units: whatever the callables use (pmloci passes metres); every length below is in them.
@@ -62,6 +80,9 @@ struct MeshBounds {
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
 };
 
+/// A polyline (points in order; a closed one repeats its first point at the end).
+using Polyline = std::vector<Eigen::Vector3d>;
+
 /// Mesh criteria.
 struct SurfaceMeshOptions {
   /// facet_distance of Mesh_3 and the bound of the vertex projection, > 0.
@@ -72,6 +93,16 @@ struct SurfaceMeshOptions {
   double facet_size = 0.0;
   /// Nodes per axis of the seeding grid, >= 4.
   int seed_grid = 40;
+  /// Sharp edges to protect (1-dimensional features of Mesh_3): curves on the surface, each
+  /// with >= 2 points, no two consecutive points equal, inside the box; polylines meet only at
+  /// their end points (the corners), which must then be bit-identical. Their points should lie
+  /// on the true curve: the mesh's feature vertices are placed on the polylines and stay there.
+  std::vector<Polyline> features;
+  /// Upper bound of the mesh edges along the features (Mesh_3's edge_size: the distance between
+  /// consecutive protecting balls); 0 means automatic: min(facet_size, sqrt(8 rho tolerance))
+  /// with rho the smallest radius of curvature of the polylines (circumradius of consecutive
+  /// point triples), so that an edge's sagitta on its curve is at most the tolerance.
+  double edge_size = 0.0;
 };
 
 /// What the checks of the finished mesh found (CGAL::Polygon_mesh_processing and measures).
@@ -108,10 +139,19 @@ struct MeshRepairs {
   std::size_t unprojected_vertices = 0; ///< Newton did not converge (vertex kept as is)
   std::size_t curve_projected = 0;      ///< vertices projected onto S = R = 0
   /// faces removed by PMP::experimental::remove_almost_degenerate_faces (border cleanup of
-  /// clipped surfaces: needles and caps collapsed or flipped; vertices are not moved)
+  /// clipped surfaces, and next to the features of closed ones: needles and caps collapsed or
+  /// flipped; vertices are not moved)
   std::size_t almost_degenerate_removed = 0;
   /// border faces cut off because folded (normal . grad S <= 0) or with an angle below 5 deg
   std::size_t border_faces_removed = 0;
+  /// vertices on the protected features (Mesh_3 corners and curve vertices): kept where Mesh_3
+  /// put them, on the polylines, not projected
+  std::size_t feature_vertices = 0;
+  /// Mesh_3 stalled or failed with the features protected (its manifold criterion does not
+  /// terminate where the protecting balls impose a non-manifold configuration; it may raise a
+  /// CGAL error): the mesh was made again without the features (sharp edges unprotected, as if
+  /// none had been given)
+  bool features_dropped = false;
 };
 
 /// A finished mesh with its checks.
@@ -124,7 +164,8 @@ struct SurfaceMeshResult {
 
 /// The zero set of S inside a region: {S = 0} ∩ {R <= 0}, an open surface in general, oriented
 /// with normals towards S > 0. Vertices on the clipping boundary R = 0 are projected onto the
-/// curve S = R = 0 (Gauss-Newton), the others onto S = 0.
+/// curve S = R = 0 (Gauss-Newton), the others onto S = 0. options.features, if given, are
+/// protected as well (e.g. curves S = R = 0 sampled on the border; vertices on them are kept).
 /// @param R, grad_R the clipping region {R <= 0}, R distance-like (|grad R| about 1);
 /// @param bounds a box containing the region. @throws std::invalid_argument on bad options or
 /// an empty box. An empty result (no vertex) is a result: the surface misses the region.
@@ -133,10 +174,11 @@ SurfaceMeshResult mesh_zero_set(const ScalarField& S, const GradientField& grad_
                                 const MeshBounds& bounds, const SurfaceMeshOptions& options);
 
 /// The boundary of the region {F <= 0}, closed, normals outward. F should be distance-like
-/// near its zero set (|grad F| about 1) for the projection; its sharp edges (where F is a max of
-/// smooth terms) are not protected: vertices lie on the boundary, facets near edges cut them
-/// within the facet_distance criterion only approximately (see MeshQuality).
-/// @throws std::invalid_argument on bad options or an empty box.
+/// near its zero set (|grad F| about 1) for the projection. Its sharp edges (where F is a max of
+/// smooth terms) are protected when options.features gives them: the mesh then has edges
+/// along them (vertices on the polylines); without features, vertices still lie on the boundary
+/// but facets near edges cut them within the facet_distance criterion only approximately.
+/// @throws std::invalid_argument on bad options (features included) or an empty box.
 SurfaceMeshResult mesh_region_boundary(const ScalarField& F, const GradientField& grad_F,
                                        const MeshBounds& bounds,
                                        const SurfaceMeshOptions& options);

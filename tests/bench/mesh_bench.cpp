@@ -1,11 +1,15 @@
 // Cost of the CAD meshes of `pmloci export` (geometry/exact/surface_mesh.hpp on the implicit
 // functions of loci/locus_surfaces.hpp): one Type II locus surface of each actuation case at
 // 0.5 mm tolerance clipped to the prototype's workspace (data/mechanisms/prototype_table_3_1.json,
-// Table 3.1) at (phi, theta, psi) = (10, 30, 30) deg, and the workspace boundary itself.
-// Counters: triangles, vertices, min angle [deg], max vertex distance [mm].
+// Table 3.1) at (phi, theta, psi) = (10, 30, 30) deg, and the workspace boundary itself: the
+// whole shell intersection without protected edges (arg 0, the mesh before the sharp edges were
+// protected), cut by z >= 0 without (1) and with (2) its sharp edges protected
+// (loci::shell_workspace_edges, chord error 1e-4 x tolerance, as pmloci export).
+// Counters: triangles, vertices, min angle [deg], max vertex / centroid distance [mm].
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "geometry/exact/surface_mesh.hpp"
@@ -70,18 +74,35 @@ BENCHMARK(BM_MeshLocus)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)
 
 void BM_MeshWorkspace(benchmark::State& state) {
   const auto shells = loci::leg_shells(prototype(), orientation());
-  const loci::ImplicitFunction w = loci::shell_workspace_function(shells);
+  const bool floor = state.range(0) >= 1, protect = state.range(0) == 2;
+  const double z_floor = floor ? 0.0 : -std::numeric_limits<double>::infinity();
+  loci::ImplicitFunction w = loci::shell_workspace_function(shells);
+  geometry::exact::MeshBounds box = bounds(shells);
+  if (floor) {
+    w = loci::intersection_function({w, loci::z_floor_function(z_floor)});
+    const loci::AxisBox b = loci::shell_workspace_bounds(shells);
+    box.min.z() = -0.02 * (b.max - b.min).norm();
+  }
   geometry::exact::SurfaceMeshOptions o;
   o.tolerance = 0.5e-3;
   geometry::exact::SurfaceMeshResult r;
+  std::size_t edges = 0;
   for (auto _ : state) {
-    r = geometry::exact::mesh_region_boundary(w.value, w.gradient, bounds(shells), o);
+    if (protect) {
+      const auto e = loci::shell_workspace_edges(shells, z_floor, std::nullopt, 1e-4 * o.tolerance);
+      edges = e.size();
+      o.features = loci::edge_polylines(e);
+    }
+    r = geometry::exact::mesh_region_boundary(w.value, w.gradient, box, o);
     benchmark::DoNotOptimize(r.mesh.triangles.data());
   }
   report(state, r);
   state.counters["volume_m3"] = r.quality.volume;
+  state.counters["volume_gk_m3"] = loci::shell_volume(shells, 1e-9, z_floor).volume;
+  state.counters["edges"] = static_cast<double>(edges);
+  state.counters["feature_vertices"] = static_cast<double>(r.repairs.feature_vertices);
 }
-BENCHMARK(BM_MeshWorkspace)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_MeshWorkspace)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

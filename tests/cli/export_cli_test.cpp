@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -110,9 +112,16 @@ ex::MeshQuality check(const ex::TriangleMesh& mesh, const loci::ImplicitFunction
       [f](const Vector3d& p) { return Vector3d(1e-3 * f.gradient(p)); }, closed);
 }
 
-// The workspace at (10, 30, 30) deg at 2 mm: closed, outward, manifold, every vertex on the
-// boundary; the enclosed volume equals the Gauss-Kronrod volume of shell_volume within
-// area * tolerance (the mesh is inscribed up to the tolerance, sharp edges included).
+/// The workspace's implicit function as pmloci export meshes it: the shells cut by z >= z_floor.
+loci::ImplicitFunction workspace(const std::vector<loci::LegShell>& shells, double z_floor) {
+  return loci::intersection_function(
+      {loci::shell_workspace_function(shells), loci::z_floor_function(z_floor)});
+}
+
+// The workspace at (10, 30, 30) deg at 2 mm, cut by the default floor z >= 0: closed, outward,
+// manifold, every vertex on the boundary; the enclosed volume equals the Gauss-Kronrod volume of
+// shell_volume (z_floor 0) within area * tolerance (the mesh is inscribed up to the tolerance,
+// sharp edges included); no vertex below the floor.
 TEST(ExportCli, WorkspaceIsClosedOutwardWithTheWorkspaceVolume) {
   TempDir dir;
   const fs::path file = dir / "ws.stl";
@@ -123,20 +132,181 @@ TEST(ExportCli, WorkspaceIsClosedOutwardWithTheWorkspaceVolume) {
   EXPECT_NE(r.out.find("closed"), std::string::npos) << r.out;
   const ex::TriangleMesh mesh = ex::read_mesh(file.string());
   const auto shells = loci::leg_shells(prototype(), rotation(10, 30, 30));
-  const ex::MeshQuality q = check(mesh, loci::shell_workspace_function(shells), true);
+  const ex::MeshQuality q = check(mesh, workspace(shells, 0.0), true);
   EXPECT_TRUE(q.valid);
   EXPECT_TRUE(q.closed);
   EXPECT_TRUE(q.oriented);
+  EXPECT_EQ(q.components, 1u);
   EXPECT_EQ(q.non_manifold_vertices, 0u);
   EXPECT_EQ(q.degenerate_faces, 0u);
   EXPECT_LE(q.max_vertex_distance, 1e-3);  // mm; binary32 rounding of ~500 mm coordinates
-  const loci::ShellVolume v =
-      loci::shell_volume(shells, 1e-9, -std::numeric_limits<double>::infinity());
+  const loci::ShellVolume v = loci::shell_volume(shells, 1e-9, 0.0);
   EXPECT_NEAR(q.volume * 1e-9, v.volume, q.area * 1e-6 * 2e-3);
+  for (const Vector3d& p : mesh.vertices) EXPECT_GE(p.z(), -1e-3);
   // The header states the unit and the tolerance.
   const std::string header = read_bytes(file).substr(0, 80);
   EXPECT_NE(header.find("units: mm"), std::string::npos) << header;
   EXPECT_NE(header.find("tolerance: 2 mm"), std::string::npos) << header;
+}
+
+// --z-floor none: the whole shell intersection (its mirror image below the base included, two
+// boundary components: the outer surface and the cavity of the inner spheres), with the volume
+// of shell_volume without floor; --z-floor 100 raises the floor (volume with z_floor 0.1 m).
+TEST(ExportCli, ZFloorSelectsTheCut) {
+  TempDir dir;
+  const auto shells = loci::leg_shells(prototype(), rotation(10, 30, 30));
+  for (const std::string floor : {"none", "100"}) {
+    SCOPED_TRACE(floor);
+    const fs::path file = dir / ("ws_" + floor + ".off");
+    const RunResult r = run_cli({"export", kPrototype, "--what", "workspace", "--tolerance", "3",
+                                 "--z-floor", floor, "--format", "off", "--out", file.string()},
+                                dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const double z_floor = floor == "none" ? -std::numeric_limits<double>::infinity() : 0.1;
+    const ex::TriangleMesh mesh = ex::read_mesh(file.string());
+    const ex::MeshQuality q =
+        check(mesh,
+              floor == "none" ? loci::shell_workspace_function(shells) : workspace(shells, 0.1),
+              true);
+    EXPECT_TRUE(q.closed);
+    EXPECT_TRUE(q.oriented);
+    EXPECT_EQ(q.components, floor == "none" ? 2u : 1u);
+    EXPECT_LE(q.max_vertex_distance, 1e-3 * 3.0);  // mm: 1e-3 t
+    const loci::ShellVolume v = loci::shell_volume(shells, 1e-9, z_floor);
+    EXPECT_NEAR(q.volume * 1e-9, v.volume, q.area * 1e-6 * 3e-3);
+    EXPECT_NE(read_bytes(file).find(floor == "none" ? "no floor" : "z >= 100 mm"),
+              std::string::npos);
+  }
+}
+
+// The prototype's workspace at the default 0.5 mm with its sharp edges protected (OBJ: the
+// doubles exactly). Oracles: the edges of loci::shell_workspace_edges in closed form (circle
+// centre, axis, radius; the two spheres or sphere and floor of each). Bounds: vertices within
+// 1e-3 t of the boundary (the feature vertices lie on polylines sampled to 1e-4 t); facet
+// centroids within 1.25 t (1.04 t measured; 2.1 t before the edges were protected); mesh edges
+// with both ends on the same two surfaces within t of the true circle (11 points each) and
+// covering its arcs (the angles they subtend at the centre sum to the arcs' angle); a rerun
+// is byte-identical; CGAL reads it back.
+TEST(ExportCli, WorkspaceSharpEdgesAreMeshEdgesOnTheCircles) {
+  TempDir dir;
+  const fs::path file = dir / "ws.obj", again = dir / "ws2.obj";
+  for (const fs::path& f : {file, again}) {
+    const RunResult r = run_cli({"export", kPrototype, "--what", "workspace", "--format", "obj",
+                                 "--out", f.string()},
+                                dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("sharp edges protected"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(read_bytes(file), read_bytes(again));
+  const ex::TriangleMesh mesh = ex::read_mesh(file.string());
+  const auto shells = loci::leg_shells(prototype(), rotation(10, 30, 30));
+  const double t = 0.5;  // mm
+  const ex::MeshQuality q = check(mesh, workspace(shells, 0.0), true);
+  EXPECT_TRUE(q.valid);
+  EXPECT_TRUE(q.closed);
+  EXPECT_TRUE(q.oriented);
+  EXPECT_EQ(q.components, 1u);
+  EXPECT_EQ(q.non_manifold_vertices, 0u);
+  EXPECT_EQ(q.degenerate_faces, 0u);
+  EXPECT_LE(q.max_vertex_distance, 1e-3 * t);
+  EXPECT_LE(q.max_centroid_distance, 1.25 * t);
+  EXPECT_GE(q.min_angle_deg, 5.0);
+  std::cout << "workspace 0.5 mm: " << q.triangles << " triangles, max centroid distance "
+            << q.max_centroid_distance / t << " t, min angle " << q.min_angle_deg << " deg\n";
+
+  const std::vector<loci::WorkspaceEdge> edges =
+      loci::shell_workspace_edges(shells, 0.0, std::nullopt, 1e-6);
+  ASSERT_GE(edges.size(), 6u);
+  // Closed-form distance [m] of a point [m] to one boundary surface.
+  auto off = [&](const loci::WorkspaceSurface& s, const Vector3d& p) {
+    switch (s.kind) {
+      case loci::WorkspaceSurface::Kind::outer_sphere:
+        return std::abs((p - shells[s.index].centre).norm() - shells[s.index].r_out);
+      case loci::WorkspaceSurface::Kind::inner_sphere:
+        return std::abs((p - shells[s.index].centre).norm() - shells[s.index].r_in);
+      default:
+        return std::abs(p.z());
+    }
+  };
+  const double on = 1e-3 * t * 1e-3;  // m
+  for (const loci::WorkspaceEdge& e : edges) {
+    SCOPED_TRACE(std::to_string(static_cast<int>(e.first.kind)) + ":" +
+                 std::to_string(e.first.index) + " / " +
+                 std::to_string(static_cast<int>(e.second.kind)) + ":" +
+                 std::to_string(e.second.index));
+    auto angle_of = [&](const Vector3d& a, const Vector3d& b) {
+      const Vector3d u = (a - e.centre) - (a - e.centre).dot(e.normal) * e.normal;
+      const Vector3d v = (b - e.centre) - (b - e.centre).dot(e.normal) * e.normal;
+      return std::atan2(u.cross(v).norm(), u.dot(v));
+    };
+    // Every arc of the same circle (an edge may come in several arcs).
+    double arc = 0.0;
+    for (const loci::WorkspaceEdge& f : edges) {
+      if (!(f.first == e.first && f.second == e.second)) continue;
+      for (std::size_t k = 0; k + 1 < f.points.size(); ++k) {
+        arc += angle_of(f.points[k], f.points[k + 1]);
+      }
+    }
+    std::set<std::pair<int, int>> seen;
+    double covered = 0.0, worst = 0.0;
+    std::size_t count = 0;
+    for (const auto& tri : mesh.triangles) {
+      for (int k = 0; k < 3; ++k) {
+        const int i = std::min(tri[k], tri[(k + 1) % 3]), j = std::max(tri[k], tri[(k + 1) % 3]);
+        const Vector3d a = 1e-3 * mesh.vertices[static_cast<std::size_t>(i)];
+        const Vector3d b = 1e-3 * mesh.vertices[static_cast<std::size_t>(j)];
+        if (off(e.first, a) > on || off(e.second, a) > on || off(e.first, b) > on ||
+            off(e.second, b) > on || !seen.insert({i, j}).second) {
+          continue;
+        }
+        ++count;
+        covered += angle_of(a, b);
+        for (int s = 0; s <= 10; ++s) {
+          const Vector3d p = a + (b - a) * (s / 10.0) - e.centre;
+          const double along = p.dot(e.normal);
+          worst = std::max(worst, std::hypot((p - along * e.normal).norm() - e.radius, along));
+        }
+      }
+    }
+    EXPECT_GE(count, 2u);
+    EXPECT_LE(worst * 1e3, t);
+    EXPECT_NEAR(covered, arc, 1e-6);
+  }
+}
+
+// Configurations where Mesh_3 fails on the protecting balls (figure mechanism b = 207,
+// r = 300 mm at (45, 10, 0) deg, 1 mm): with the floor at 0 its manifold criterion stalls
+// (detected), with the floor at 1 mm it raises a CGAL error ("already inserted on surface");
+// either way the workspace is meshed again without protection, export says so, and no
+// dump-bug.* file is left in the working directory; the mesh is closed, outward, on the
+// boundary, with the Gauss-Kronrod volume.
+TEST(ExportCli, FailedProtectionFallsBackToAnUnprotectedMesh) {
+  TempDir dir;
+  const std::string mechanism = PMLOCI_DATA_DIR "/mechanisms/figure_b207_r300.json";
+  const auto shells = loci::leg_shells(pmloci::geometry::load_mechanism(mechanism),
+                                       rotation(45, 10, 0));
+  ASSERT_FALSE(fs::exists("dump-bug.mesh"));
+  for (const std::string floor : {"0", "1"}) {
+    SCOPED_TRACE(floor);
+    const fs::path file = dir / ("ws" + floor + ".off");
+    const RunResult r = run_cli({"export", mechanism, "--what", "workspace", "--orientation",
+                                 "45,10,0", "--tolerance", "1", "--z-floor", floor, "--format",
+                                 "off", "--out", file.string()},
+                                dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("sharp edges NOT protected"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists("dump-bug.mesh"));
+    EXPECT_FALSE(fs::exists("dump-bug.binary.cgal"));
+    const double z_floor = floor == "0" ? 0.0 : 1e-3;
+    const ex::TriangleMesh mesh = ex::read_mesh(file.string());
+    const ex::MeshQuality q = check(mesh, workspace(shells, z_floor), true);
+    EXPECT_TRUE(q.closed);
+    EXPECT_TRUE(q.oriented);
+    EXPECT_EQ(q.non_manifold_vertices, 0u);
+    EXPECT_LE(q.max_vertex_distance, 1e-3);
+    EXPECT_NEAR(q.volume * 1e-9, loci::shell_volume(shells, 1e-9, z_floor).volume,
+                q.area * 1e-6 * 1e-3);
+  }
 }
 
 // Case 2 (3-RRRS) locus clipped to the workspace, OBJ: every vertex on S = 0 and in the
@@ -163,6 +333,31 @@ TEST(ExportCli, Locus2IsOnTheSurfaceInsideTheWorkspace) {
   EXPECT_GE(q.min_angle_deg, 1.0);
   const loci::ImplicitFunction w = loci::shell_workspace_function(loci::leg_shells(prototype(), Q));
   for (const Vector3d& p : mesh.vertices) EXPECT_LE(w.value(1e-3 * p), 2e-3);
+}
+
+// The case-2 locus at the report's orientation (10, 10, 10) deg, 2 mm (what pmloci analyze
+// meshes): the loci are clipped to the shells only (--z-floor does not apply to them), and the
+// mesh is on the surface inside the workspace, manifold, oriented; the file says no floor.
+TEST(ExportCli, LociIgnoreTheFloor) {
+  TempDir dir;
+  const fs::path file = dir / "locus2.off";
+  const RunResult r = run_cli({"export", kPrototype, "--what", "locus2", "--orientation",
+                               "10,10,10", "--tolerance", "2", "--format", "off", "--out",
+                               file.string()},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ex::TriangleMesh mesh = ex::read_mesh(file.string());
+  ASSERT_GT(mesh.triangles.size(), 100u);
+  const Eigen::Matrix3d Q = rotation(10, 10, 10);
+  const ex::MeshQuality q =
+      check(mesh, loci::Type2Surface(prototype(), loci::ActuationCase::case2, Q).function(), false);
+  EXPECT_TRUE(q.valid);
+  EXPECT_TRUE(q.oriented);
+  EXPECT_EQ(q.non_manifold_vertices, 0u);
+  EXPECT_LE(q.max_vertex_distance, 2e-3);
+  const loci::ImplicitFunction w = loci::shell_workspace_function(loci::leg_shells(prototype(), Q));
+  for (const Vector3d& p : mesh.vertices) EXPECT_LE(w.value(1e-3 * p), 2e-3);
+  EXPECT_EQ(read_bytes(file).find("z >="), std::string::npos);
 }
 
 // Case 1 clipped to a box (the vertical cylinder over the conic), PLY: vertices in the box,
@@ -243,6 +438,7 @@ TEST(ExportCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
       {{"--what", "locus1", "--format", "stl", "--clip", "sphere"}, "--clip"},
       {{"--what", "locus1", "--format", "stl", "--orientation", "1,2"}, "--orientation"},
       {{"--what", "locus1", "--format", "stl", "--facet-angle", "40"}, "--facet-angle"},
+      {{"--what", "workspace", "--format", "stl", "--z-floor", "low"}, "--z-floor"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> a = {"export", kPrototype};

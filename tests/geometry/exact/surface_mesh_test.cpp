@@ -2,8 +2,10 @@
 // (geometry/exact/mesh_io.hpp) on surfaces with closed-form oracles: a sphere (volume 4/3 pi R^3,
 // area 4 pi R^2), a plane cut by a ball (area of the disk pi (R^2 - d^2)), a cylinder cut by a
 // box (lateral area 2 pi r h), a lens of two balls with a sharp edge (volume pi (4R + d)(2R - d)^2
-// / 12). Files are read back with CGAL's readers (CGAL::IO::read_polygon_soup), an independent
-// implementation of the formats.
+// / 12) and, with its edge circle protected, the same lens and a ball cut by a plane (cap volume
+// pi (R - h)^2 (2R + h) / 3, edge circle in closed form) and the clipped plane with its border
+// circle protected. Files are read back with CGAL's
+// readers (CGAL::IO::read_polygon_soup), an independent implementation of the formats.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -12,9 +14,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "geometry/exact/mesh_io.hpp"
 #include "geometry/exact/surface_mesh.hpp"
@@ -174,6 +179,193 @@ TEST(SurfaceMesh, LensOfTwoBallsIsClosedWithTheLensVolume) {
   std::cout << "lens: " << r.quality.triangles << " triangles, max centroid distance "
             << r.quality.max_centroid_distance << " m (tolerance " << t << " m), min angle "
             << r.quality.min_angle_deg << " deg\n";
+}
+
+// ---- Protected sharp edges (SurfaceMeshOptions::features) -----------------------------------
+
+/// A circle (centre, unit axis, radius): the closed-form oracle of a sharp edge.
+struct Circle {
+  Vector3d c, axis;
+  double r;
+  double distance(const Vector3d& p) const {
+    const Vector3d q = p - c;
+    const double along = q.dot(axis);
+    return std::hypot((q - along * axis).norm() - r, along);
+  }
+  /// A closed polyline on the circle whose chords are within `chord` of it.
+  Polyline sample(double chord) const {
+    const Vector3d e1 = axis.cross(std::abs(axis.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY())
+                            .normalized();
+    const Vector3d e2 = axis.cross(e1);
+    const int n = static_cast<int>(std::ceil(2 * M_PI / (2 * std::acos(1 - chord / r))));
+    Polyline line;
+    for (int k = 0; k < n; ++k) {
+      const double t = 2 * M_PI * k / n;
+      line.push_back(c + r * (std::cos(t) * e1 + std::sin(t) * e2));
+    }
+    line.push_back(line.front());
+    return line;
+  }
+};
+
+/// The mesh edges with both ends on the circle (within `on`): the feature as the mesh has it.
+/// Returns their number, the sum of the angles they subtend at the circle's centre (2 pi for a
+/// closed chain around it) and the largest distance to the circle of 11 points per edge.
+struct FeatureEdges {
+  std::size_t count = 0;
+  double angle = 0.0, max_distance = 0.0;
+};
+FeatureEdges feature_edges(const TriangleMesh& m, const Circle& circle, double on) {
+  std::set<std::pair<int, int>> seen;
+  FeatureEdges out;
+  for (const auto& t : m.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
+      const Vector3d& pa = m.vertices[static_cast<std::size_t>(a)];
+      const Vector3d& pb = m.vertices[static_cast<std::size_t>(b)];
+      if (circle.distance(pa) > on || circle.distance(pb) > on || !seen.insert({a, b}).second) {
+        continue;
+      }
+      ++out.count;
+      const Vector3d u = (pa - circle.c) - (pa - circle.c).dot(circle.axis) * circle.axis;
+      const Vector3d v = (pb - circle.c) - (pb - circle.c).dot(circle.axis) * circle.axis;
+      out.angle += std::atan2(u.cross(v).norm(), u.dot(v));
+      for (int i = 0; i <= 10; ++i) {
+        out.max_distance = std::max(out.max_distance, circle.distance(pa + (pb - pa) * (i / 10.0)));
+      }
+    }
+  }
+  return out;
+}
+
+// Oracles: the lens of two balls of radius R at distance d, volume pi (4R + d)(2R - d)^2 / 12,
+// with its edge circle (x = 0, radius sqrt(R^2 - d^2 / 4)) protected. Bounds stated: vertices
+// within 1e-3 t of the spheres (the feature vertices lie on the polyline, sampled to 1e-4 t);
+// facet centroids within 1.25 t (Mesh_3's facet_distance t, plus the sagitta of the facets
+// that have an edge on the circle); the mesh edges along the circle within t of it (their
+// sagitta e^2 / 8 rho with e <= edge_size = sqrt(8 rho t)) and a closed chain around it (the
+// angles they subtend sum to 2 pi).
+TEST(SurfaceMesh, LensWithProtectedEdgeFollowsTheCircle) {
+  const double R = 0.2, d = 0.2, t = 1e-3;
+  const Sphere a{{-d / 2, 0, 0}, R}, b{{d / 2, 0, 0}, R};
+  const auto F = [=](const Vector3d& p) { return std::max(a.value(p), b.value(p)); };
+  const auto G = [=](const Vector3d& p) {
+    return a.value(p) >= b.value(p) ? a.gradient(p) : b.gradient(p);
+  };
+  const Circle edge{{0, 0, 0}, {1, 0, 0}, std::sqrt(R * R - d * d / 4)};
+  SurfaceMeshOptions o = options(t);
+  o.features = {edge.sample(1e-4 * t)};
+  const SurfaceMeshResult r = mesh_region_boundary(F, G, cube(0.25), o);
+  const SurfaceMeshResult plain = mesh_region_boundary(F, G, cube(0.25), options(t));
+  expect_clean(r.quality, true);
+  EXPECT_EQ(r.quality.components, 1u);
+  EXPECT_EQ(r.quality.border_edges, 0u);
+  EXPECT_LE(r.quality.max_vertex_distance, 1e-3 * t);
+  EXPECT_LE(r.quality.max_centroid_distance, 1.25 * t);
+  EXPECT_GT(r.repairs.feature_vertices, 20u);
+  const double volume = M_PI * (4 * R + d) * std::pow(2 * R - d, 2) / 12.0;
+  EXPECT_LT(r.quality.volume, volume);  // inscribed
+  EXPECT_NEAR(r.quality.volume, volume, r.quality.area * t);
+  const FeatureEdges fe = feature_edges(r.mesh, edge, 1e-4 * t * 1.001 + 1e-12);
+  EXPECT_GE(fe.count, 20u);
+  EXPECT_LE(fe.max_distance, t);
+  EXPECT_NEAR(fe.angle, 2 * M_PI, 1e-9);
+  // Unprotected, the edge circle is not a chain of mesh edges.
+  const FeatureEdges unprotected = feature_edges(plain.mesh, edge, 1e-4 * t * 1.001 + 1e-12);
+  EXPECT_LT(unprotected.angle, M_PI);
+  std::cout << "lens, protected: " << r.quality.triangles << " triangles, max centroid distance "
+            << r.quality.max_centroid_distance / t << " t, feature edges " << fe.count
+            << " (max distance to the circle " << fe.max_distance / t << " t); unprotected: "
+            << plain.quality.triangles << " triangles, max centroid distance "
+            << plain.quality.max_centroid_distance / t << " t\n";
+}
+
+// Oracles: a ball of radius R cut by the plane z = h (the region z >= h, a spherical cap of
+// volume pi (R - h)^2 (2R + h) / 3); the circle z = h, radius sqrt(R^2 - h^2), protected. The
+// flat face's vertices lie on the plane; same bounds as for the lens; a rerun is identical.
+TEST(SurfaceMesh, BallCutByAPlaneWithProtectedEdgeIsTheCap) {
+  const double R = 0.2, h = 0.05, t = 1e-3;
+  const Sphere ball{{0, 0, 0}, R};
+  const auto F = [=](const Vector3d& p) { return std::max(ball.value(p), h - p.z()); };
+  const auto G = [=](const Vector3d& p) {
+    return ball.value(p) >= h - p.z() ? ball.gradient(p) : Vector3d(0, 0, -1);
+  };
+  const Circle edge{{0, 0, h}, {0, 0, 1}, std::sqrt(R * R - h * h)};
+  SurfaceMeshOptions o = options(t);
+  o.features = {edge.sample(1e-4 * t)};
+  const SurfaceMeshResult r = mesh_region_boundary(F, G, cube(0.25), o);
+  expect_clean(r.quality, true);
+  EXPECT_EQ(r.quality.components, 1u);
+  EXPECT_LE(r.quality.max_vertex_distance, 1e-3 * t);
+  EXPECT_LE(r.quality.max_centroid_distance, 1.25 * t);
+  const double volume = M_PI * (R - h) * (R - h) * (2 * R + h) / 3.0;
+  EXPECT_LT(r.quality.volume, volume);
+  EXPECT_NEAR(r.quality.volume, volume, r.quality.area * t);
+  std::size_t flat = 0;
+  for (const Vector3d& p : r.mesh.vertices) {
+    EXPECT_GE(p.z(), h - 1e-3 * t);
+    if (std::abs(p.z() - h) < 1e-3 * t) ++flat;
+  }
+  EXPECT_GT(flat, 20u);
+  const FeatureEdges fe = feature_edges(r.mesh, edge, 1e-4 * t * 1.001 + 1e-12);
+  EXPECT_LE(fe.max_distance, t);
+  EXPECT_NEAR(fe.angle, 2 * M_PI, 1e-9);
+  const SurfaceMeshResult again = mesh_region_boundary(F, G, cube(0.25), o);
+  EXPECT_EQ(write_mesh(r.mesh, MeshFormat::ply_binary, 1.0, {"x"}),
+            write_mesh(again.mesh, MeshFormat::ply_binary, 1.0, {"x"}));
+  std::cout << "cap, protected: " << r.quality.triangles << " triangles, max centroid distance "
+            << r.quality.max_centroid_distance / t << " t\n";
+}
+
+// Oracle: the plane z = z0 clipped to a ball of radius R is a disk of area pi (R^2 - z0^2) whose
+// border is the circle z = z0, radius sqrt(R^2 - z0^2); with the circle protected, the mesh's
+// border edges are a chain on it (within t; subtended angles summing to 2 pi).
+TEST(SurfaceMesh, ClippedPlaneWithProtectedBorderHasTheCircleAsBorder) {
+  const double z0 = 0.05, R = 0.2, t = 5e-4;
+  const auto S = [=](const Vector3d& p) { return p.z() - z0; };
+  const auto G = [=](const Vector3d&) { return Vector3d(0.0, 0.0, 1.0); };
+  const auto ball = [=](const Vector3d& p) { return p.norm() - R; };
+  const auto ball_gradient = [=](const Vector3d& p) { return Vector3d(p.normalized()); };
+  const Circle border{{0, 0, z0}, {0, 0, 1}, std::sqrt(R * R - z0 * z0)};
+  SurfaceMeshOptions o = options(t);
+  o.features = {border.sample(1e-4 * t)};
+  const SurfaceMeshResult r = mesh_zero_set(S, G, ball, ball_gradient, cube(0.25), o);
+  expect_clean(r.quality, false);
+  EXPECT_EQ(r.quality.components, 1u);
+  EXPECT_LE(r.quality.max_vertex_distance, 1e-6);
+  const FeatureEdges fe = feature_edges(r.mesh, border, 1e-4 * t * 1.001 + 1e-12);
+  EXPECT_EQ(fe.count, r.quality.border_edges);
+  EXPECT_LE(fe.max_distance, t);
+  EXPECT_NEAR(fe.angle, 2 * M_PI, 1e-9);
+  const double disk = M_PI * (R * R - z0 * z0);
+  EXPECT_LT(r.quality.area, disk);
+  EXPECT_NEAR(r.quality.area, disk, 2 * M_PI * border.r * t);
+}
+
+TEST(SurfaceMesh, BadFeaturesThrowNamingTheField) {
+  const Sphere s{{0, 0, 0}, 0.1};
+  const auto F = [s](const Vector3d& p) { return s.value(p); };
+  const auto G = [s](const Vector3d& p) { return s.gradient(p); };
+  const std::vector<Polyline> bad = {
+      {Vector3d(0, 0, 0)},                                               // one point
+      {Vector3d(0, 0, 0), Vector3d(1, 0, 0)},                            // outside the box
+      {Vector3d(0, 0, 0), Vector3d(0, 0, 0), Vector3d(0.1, 0, 0)},       // repeated point
+      {Vector3d(0, 0, 0), Vector3d(std::nan(""), 0, 0)},                 // not finite
+      {Vector3d(0, 0, 0), Vector3d(0.1, 0, 0), Vector3d(0, 0, 0)},       // closed, 2 points
+  };
+  for (const Polyline& line : bad) {
+    SurfaceMeshOptions o = options(1e-3);
+    o.features = {line};
+    try {
+      mesh_region_boundary(F, G, cube(0.2), o);
+      ADD_FAILURE() << "feature accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("features[0]"), std::string::npos) << e.what();
+    }
+  }
+  SurfaceMeshOptions o = options(1e-3);
+  o.edge_size = -1;
+  EXPECT_THROW(mesh_region_boundary(F, G, cube(0.2), o), std::invalid_argument);
 }
 
 TEST(SurfaceMesh, SameInputGivesTheSameMesh) {
