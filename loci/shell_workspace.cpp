@@ -1,13 +1,11 @@
 #include "loci/shell_workspace.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
 #include "geometry/check.hpp"
 #include "geometry/detail/section_integration.hpp"
-#include "geometry/polynomial_roots.hpp"
 
 namespace pmloci::loci {
 
@@ -157,36 +155,10 @@ ShellVolume shell_volume(const std::vector<LegShell>& shells, double tolerance, 
   if (!(v.z_max > v.z_min)) return v;
   // Split points: the poles of every sphere and the heights where the traces of two spheres of
   // different legs are tangent (the section's topology changes there).
-  struct Sphere {
-    std::size_t leg;
-    double r;
-  };
-  std::vector<Sphere> spheres;
-  for (std::size_t i = 0; i < shells.size(); ++i) {
-    spheres.push_back({i, shells[i].r_out});
-    if (shells[i].r_in > 0.0) spheres.push_back({i, shells[i].r_in});
-  }
-  std::vector<double> breaks = {v.z_min, v.z_max};
-  for (const Sphere& s : spheres) {
-    breaks.push_back(shells[s.leg].centre.z() - s.r);
-    breaks.push_back(shells[s.leg].centre.z() + s.r);
-  }
-  double roots[geometry::kMaxRootDegree];
-  for (std::size_t a = 0; a < spheres.size(); ++a) {
-    for (std::size_t b = a + 1; b < spheres.size(); ++b) {
-      if (spheres[a].leg == spheres[b].leg) continue;
-      const Eigen::Vector3d &ca = shells[spheres[a].leg].centre, &cb = shells[spheres[b].leg].centre;
-      const double d2 = (ca - cb).head<2>().squaredNorm();
-      const std::array<double, 5> q = geometry::detail::tangency_polynomial(
-          d2, ca.z(), spheres[a].r, cb.z(), spheres[b].r, d2 == 0.0);
-      const int n = geometry::real_roots_in_interval(q.data(), 4, v.z_min, v.z_max, roots);
-      breaks.insert(breaks.end(), roots, roots + n);
-    }
-  }
-  std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::remove_if(breaks.begin(), breaks.end(),
-                              [&](double z) { return z < v.z_min || z > v.z_max; }),
-               breaks.end());
+  std::vector<double> breaks = geometry::detail::section_event_heights<double>(
+      shells, v.z_min, v.z_max, [](double x) { return x; });
+  breaks.insert(breaks.begin(), v.z_min);  // the heights are sorted and within [z_min, z_max]
+  breaks.push_back(v.z_max);
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
   const geometry::detail::Quadrature q = geometry::detail::adaptive_gauss_kronrod(
       [&](double z, double& bound) {

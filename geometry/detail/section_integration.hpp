@@ -3,39 +3,88 @@
 /// Volume of a region by integration of its z-section areas (thesis, sections 4.2.2 and 4.2.8:
 /// the leg-length workspace as an intersection of spherical shells), shared by the floating-point
 /// sections of loci/shell_workspace.hpp and the exact ones of geometry/exact/exact_shell_section.hpp:
-/// - the heights where the sections of two spheres are tangent, where the section topology
-///   changes and the area has a kink (split points of the integration);
+/// - the heights where the section topology can change and the area has a kink (split points of
+///   the integration);
 /// - adaptive Gauss-Kronrod (7-15) integration over the pieces between split points.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "geometry/polynomial_roots.hpp"
+
 namespace pmloci::geometry::detail {
 
-/// Coefficients q[0..4] (ascending powers of z) of
-///   P(z) = (d^2 - s_a(z) - s_b(z))^2 - 4 s_a(z) s_b(z),  s(z) = R^2 - (z - c_z)^2,
-/// d the horizontal distance of the centres: the circles cut by the plane z from the spheres
-/// (a, Ra) and (b, Rb) are tangent iff P(z) = 0 (|d| = r_a +- r_b with r^2 = s). For concentric
-/// traces (`concentric`, d = 0) it is s_a - s_b instead: the circles are equal (and swap their
-/// nesting) where it vanishes. FT: double or an exact field type.
-template <class FT>
-std::array<FT, 5> tangency_polynomial(const FT& d2, const FT& za, const FT& Ra, const FT& zb,
-                                      const FT& Rb, bool concentric) {
-  // s(z) = -z^2 + 2 c z + (R^2 - c^2)
-  const std::array<FT, 3> sa{Ra * Ra - za * za, FT(2) * za, FT(-1)};
-  const std::array<FT, 3> sb{Rb * Rb - zb * zb, FT(2) * zb, FT(-1)};
-  if (concentric) return {sa[0] - sb[0], sa[1] - sb[1], sa[2] - sb[2], FT(0), FT(0)};
-  std::array<FT, 3> u;
-  for (std::size_t k = 0; k < 3; ++k) u[k] = -(sa[k] + sb[k]);
-  u[0] += d2;
-  std::array<FT, 5> q;
-  for (FT& x : q) x = FT(0);
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = 0; j < 3; ++j) q[i + j] += u[i] * u[j] - FT(4) * sa[i] * sb[j];
+/// Heights in [lo, hi] where the section of an intersection of spherical shells can change its
+/// topology (its area has a kink there): the poles c_z +- r of every sphere and the heights where
+/// the traces of two spheres of different shells are tangent,
+///   (d^2 - s_a(z) - s_b(z))^2 - 4 s_a(z) s_b(z) = 0,  s(z) = R^2 - (z - c_z)^2,
+/// d the horizontal distance of the centres (|d| = r_a +- r_b with r^2 = s), or s_a = s_b for
+/// concentric traces (the circles are equal and swap their nesting there). The coefficients are
+/// computed in FT (double, or an exact field type rounded once by `to_double`), the roots by
+/// real_roots_in_interval() (sign changes: a pair that touches at one height only does not change
+/// the area's smoothness). Shell: any type with `centre` (Eigen::Vector3d), `r_in`, `r_out`.
+/// Sorted, unique.
+template <class FT, class Shell, class ToDouble>
+std::vector<double> section_event_heights(const std::vector<Shell>& shells, double lo, double hi,
+                                          ToDouble&& to_double) {
+  struct Sphere {
+    std::size_t shell;
+    double r;
+  };
+  std::vector<Sphere> spheres;
+  for (std::size_t i = 0; i < shells.size(); ++i) {
+    spheres.push_back({i, shells[i].r_out});
+    if (shells[i].r_in > 0.0) spheres.push_back({i, shells[i].r_in});
   }
-  return q;
+  std::vector<double> h;
+  for (const Sphere& s : spheres) {
+    h.push_back(shells[s.shell].centre.z() - s.r);
+    h.push_back(shells[s.shell].centre.z() + s.r);
+  }
+  // s(z) = -z^2 + 2 c z + (R^2 - c^2)
+  auto trace = [&](const Sphere& s) {
+    const FT c(shells[s.shell].centre.z()), R(s.r);
+    return std::array<FT, 3>{R * R - c * c, FT(2) * c, FT(-1)};
+  };
+  double roots[kMaxRootDegree];
+  for (std::size_t a = 0; a < spheres.size(); ++a) {
+    for (std::size_t b = a + 1; b < spheres.size(); ++b) {
+      if (spheres[a].shell == spheres[b].shell) continue;  // concentric spheres of one shell
+      const Eigen::Vector3d &A = shells[spheres[a].shell].centre, &B = shells[spheres[b].shell].centre;
+      const FT dx = FT(A.x()) - FT(B.x()), dy = FT(A.y()) - FT(B.y());
+      const FT d2 = dx * dx + dy * dy;
+      const std::array<FT, 3> sa = trace(spheres[a]), sb = trace(spheres[b]);
+      std::array<FT, 5> q;
+      for (FT& x : q) x = FT(0);
+      if (d2 == FT(0)) {
+        for (std::size_t k = 0; k < 3; ++k) q[k] = sa[k] - sb[k];
+      } else {
+        std::array<FT, 3> u;
+        for (std::size_t k = 0; k < 3; ++k) u[k] = -(sa[k] + sb[k]);
+        u[0] += d2;
+        for (std::size_t i = 0; i < 3; ++i) {
+          for (std::size_t j = 0; j < 3; ++j) q[i + j] += u[i] * u[j] - FT(4) * sa[i] * sb[j];
+        }
+      }
+      double c[5];
+      for (std::size_t k = 0; k < 5; ++k) c[k] = to_double(q[k]);
+      const int n = lo < hi ? real_roots_in_interval(c, 4, lo, hi, roots) : 0;
+      h.insert(h.end(), roots, roots + n);
+    }
+  }
+  std::vector<double> out;
+  for (double x : h) {
+    if (x >= lo && x <= hi) out.push_back(x);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 /// Result of adaptive_gauss_kronrod().

@@ -5,7 +5,6 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
-#include <array>
 #include <cfloat>
 #include <cmath>
 #include <iterator>
@@ -16,7 +15,6 @@
 
 #include "geometry/check.hpp"
 #include "geometry/detail/section_integration.hpp"
-#include "geometry/polynomial_roots.hpp"
 
 namespace pmloci::geometry::exact {
 
@@ -429,45 +427,9 @@ std::vector<double> section_event_heights(const std::vector<ShellSphere>& shells
   check_shells(shells);
   PMLOCI_CHECK_ARG(std::isfinite(z_lo) && std::isfinite(z_hi) && z_lo <= z_hi,
                    "expected finite z_lo <= z_hi, got [" << z_lo << ", " << z_hi << "]");
-  struct Sphere {
-    std::size_t shell;
-    double r;
-  };
-  std::vector<Sphere> spheres;
-  for (std::size_t i = 0; i < shells.size(); ++i) {
-    spheres.push_back({i, shells[i].r_out});
-    if (shells[i].r_in > 0.0) spheres.push_back({i, shells[i].r_in});
-  }
-  std::vector<double> h;
-  for (const Sphere& s : spheres) {
-    h.push_back(shells[s.shell].centre.z() - s.r);
-    h.push_back(shells[s.shell].centre.z() + s.r);
-  }
-  double roots[kMaxRootDegree];
-  for (std::size_t a = 0; a < spheres.size(); ++a) {
-    for (std::size_t b = a + 1; b < spheres.size(); ++b) {
-      if (spheres[a].shell == spheres[b].shell) continue;  // concentric spheres of one shell
-      const ShellSphere& A = shells[spheres[a].shell];
-      const ShellSphere& B = shells[spheres[b].shell];
-      const FT dx = FT(A.centre.x()) - FT(B.centre.x()), dy = FT(A.centre.y()) - FT(B.centre.y());
-      const FT d2 = dx * dx + dy * dy;
-      // Exact coefficients, rounded once.
-      const std::array<FT, 5> q = detail::tangency_polynomial(
-          d2, FT(A.centre.z()), FT(spheres[a].r), FT(B.centre.z()), FT(spheres[b].r),
-          CGAL::sign(d2) == CGAL::ZERO);
-      double c[5];
-      for (std::size_t k = 0; k < 5; ++k) c[k] = CGAL::to_double(q[k]);
-      const int n = z_lo < z_hi ? real_roots_in_interval(c, 4, z_lo, z_hi, roots) : 0;
-      h.insert(h.end(), roots, roots + n);
-    }
-  }
-  std::vector<double> out;
-  for (double x : h) {
-    if (x >= z_lo && x <= z_hi) out.push_back(x);
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  // Exact coefficients, rounded once.
+  return detail::section_event_heights<FT>(shells, z_lo, z_hi,
+                                           [](const FT& x) { return CGAL::to_double(x); });
 }
 
 ExactShellVolume exact_shell_volume(const std::vector<ShellSphere>& shells, double tolerance,

@@ -4,8 +4,6 @@
 // loci/shell_workspace.hpp (Gauss-Kronrod, an independent computation).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -23,8 +21,11 @@
 #include "geometry/orientation.hpp"
 #include "loci/locus_surfaces.hpp"
 #include "loci/shell_workspace.hpp"
+#include "tests/cli/cli_test_support.hpp"
 
 namespace {
+
+using namespace pmloci::cli::test;  // TempDir, RunResult, run_cli, read_text, ...
 
 namespace fs = std::filesystem;
 namespace ex = pmloci::geometry::exact;
@@ -33,59 +34,6 @@ using Eigen::Vector3d;
 
 const std::string kPrototype = PMLOCI_DATA_DIR "/mechanisms/prototype_table_3_1.json";
 constexpr double kDeg = M_PI / 180.0;
-
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class TempDir {
- public:
-  TempDir() {
-    std::string name = (fs::temp_directory_path() / "pmloci_export_test_XXXXXX").string();
-    std::vector<char> b(name.begin(), name.end());
-    b.push_back('\0');
-    if (::mkdtemp(b.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = b.data();
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& f) const { return path_ / f; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-RunResult run_cli(const std::vector<std::string>& args, const TempDir& dir) {
-  std::string command = quote(PMLOCI_CLI_PATH);
-  for (const std::string& a : args) command += " " + quote(a);
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  command += " >" + quote(out.string()) + " 2>" + quote(err.string());
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_bytes(out);
-  r.err = read_bytes(err);
-  return r;
-}
 
 const pmloci::geometry::Mechanism& prototype() {
   static const auto m = pmloci::geometry::load_mechanism(kPrototype);
@@ -126,8 +74,7 @@ TEST(ExportCli, WorkspaceIsClosedOutwardWithTheWorkspaceVolume) {
   TempDir dir;
   const fs::path file = dir / "ws.stl";
   const RunResult r = run_cli({"export", kPrototype, "--what", "workspace", "--tolerance", "2",
-                               "--format", "stl", "--out", file.string()},
-                              dir);
+                               "--format", "stl", "--out", file.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("closed"), std::string::npos) << r.out;
   const ex::TriangleMesh mesh = ex::read_mesh(file.string());
@@ -144,7 +91,7 @@ TEST(ExportCli, WorkspaceIsClosedOutwardWithTheWorkspaceVolume) {
   EXPECT_NEAR(q.volume * 1e-9, v.volume, q.area * 1e-6 * 2e-3);
   for (const Vector3d& p : mesh.vertices) EXPECT_GE(p.z(), -1e-3);
   // The header states the unit and the tolerance.
-  const std::string header = read_bytes(file).substr(0, 80);
+  const std::string header = read_text(file).substr(0, 80);
   EXPECT_NE(header.find("units: mm"), std::string::npos) << header;
   EXPECT_NE(header.find("tolerance: 2 mm"), std::string::npos) << header;
 }
@@ -159,8 +106,7 @@ TEST(ExportCli, ZFloorSelectsTheCut) {
     SCOPED_TRACE(floor);
     const fs::path file = dir / ("ws_" + floor + ".off");
     const RunResult r = run_cli({"export", kPrototype, "--what", "workspace", "--tolerance", "3",
-                                 "--z-floor", floor, "--format", "off", "--out", file.string()},
-                                dir);
+                                 "--z-floor", floor, "--format", "off", "--out", file.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const double z_floor = floor == "none" ? -std::numeric_limits<double>::infinity() : 0.1;
     const ex::TriangleMesh mesh = ex::read_mesh(file.string());
@@ -174,7 +120,7 @@ TEST(ExportCli, ZFloorSelectsTheCut) {
     EXPECT_LE(q.max_vertex_distance, 1e-3 * 3.0);  // mm: 1e-3 t
     const loci::ShellVolume v = loci::shell_volume(shells, 1e-9, z_floor);
     EXPECT_NEAR(q.volume * 1e-9, v.volume, q.area * 1e-6 * 3e-3);
-    EXPECT_NE(read_bytes(file).find(floor == "none" ? "no floor" : "z >= 100 mm"),
+    EXPECT_NE(read_text(file).find(floor == "none" ? "no floor" : "z >= 100 mm"),
               std::string::npos);
   }
 }
@@ -192,12 +138,11 @@ TEST(ExportCli, WorkspaceSharpEdgesAreMeshEdgesOnTheCircles) {
   const fs::path file = dir / "ws.obj", again = dir / "ws2.obj";
   for (const fs::path& f : {file, again}) {
     const RunResult r = run_cli({"export", kPrototype, "--what", "workspace", "--format", "obj",
-                                 "--out", f.string()},
-                                dir);
+                                 "--out", f.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("sharp edges protected"), std::string::npos) << r.out;
   }
-  EXPECT_EQ(read_bytes(file), read_bytes(again));
+  EXPECT_EQ(read_text(file), read_text(again));
   const ex::TriangleMesh mesh = ex::read_mesh(file.string());
   const auto shells = loci::leg_shells(prototype(), rotation(10, 30, 30));
   const double t = 0.5;  // mm
@@ -291,8 +236,7 @@ TEST(ExportCli, FailedProtectionFallsBackToAnUnprotectedMesh) {
     const fs::path file = dir / ("ws" + floor + ".off");
     const RunResult r = run_cli({"export", mechanism, "--what", "workspace", "--orientation",
                                  "45,10,0", "--tolerance", "1", "--z-floor", floor, "--format",
-                                 "off", "--out", file.string()},
-                                dir);
+                                 "off", "--out", file.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("sharp edges NOT protected"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists("dump-bug.mesh"));
@@ -316,8 +260,7 @@ TEST(ExportCli, Locus2IsOnTheSurfaceInsideTheWorkspace) {
   const fs::path file = dir / "locus2.obj";
   const RunResult r = run_cli({"export", kPrototype, "--what", "locus2", "--orientation",
                                "10,30,30", "--tolerance", "2", "--format", "obj", "--out",
-                               file.string()},
-                              dir);
+                               file.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ex::TriangleMesh mesh = ex::read_mesh(file.string());
   ASSERT_GT(mesh.triangles.size(), 100u);
@@ -343,8 +286,7 @@ TEST(ExportCli, LociIgnoreTheFloor) {
   const fs::path file = dir / "locus2.off";
   const RunResult r = run_cli({"export", kPrototype, "--what", "locus2", "--orientation",
                                "10,10,10", "--tolerance", "2", "--format", "off", "--out",
-                               file.string()},
-                              dir);
+                               file.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ex::TriangleMesh mesh = ex::read_mesh(file.string());
   ASSERT_GT(mesh.triangles.size(), 100u);
@@ -357,7 +299,7 @@ TEST(ExportCli, LociIgnoreTheFloor) {
   EXPECT_LE(q.max_vertex_distance, 2e-3);
   const loci::ImplicitFunction w = loci::shell_workspace_function(loci::leg_shells(prototype(), Q));
   for (const Vector3d& p : mesh.vertices) EXPECT_LE(w.value(1e-3 * p), 2e-3);
-  EXPECT_EQ(read_bytes(file).find("z >="), std::string::npos);
+  EXPECT_EQ(read_text(file).find("z >="), std::string::npos);
 }
 
 // Case 1 clipped to a box (the vertical cylinder over the conic), PLY: vertices in the box,
@@ -367,8 +309,7 @@ TEST(ExportCli, Locus1ClippedToABoxIsACylinderInTheBox) {
   const fs::path file = dir / "locus1.ply";
   const RunResult r = run_cli({"export", kPrototype, "--what", "locus1", "--orientation",
                                "10,0,0", "--box", "-400,400,-400,400,100,300", "--clip", "box",
-                               "--tolerance", "1", "--format", "ply", "--out", file.string()},
-                              dir);
+                               "--tolerance", "1", "--format", "ply", "--out", file.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ex::TriangleMesh mesh = ex::read_mesh(file.string());
   ASSERT_GT(mesh.triangles.size(), 50u);
@@ -402,21 +343,21 @@ TEST(ExportCli, MillimetreFileIsAThousandTimesTheMetreFileAndRerunsAreIdentical)
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-  ASSERT_EQ(run_cli(args({"--tolerance", "3", "--out", mm.string()}), dir).exit_code, 0);
-  ASSERT_EQ(run_cli(args({"--tolerance", "3", "--out", mm2.string()}), dir).exit_code, 0);
+  ASSERT_EQ(run_cli(args({"--tolerance", "3", "--out", mm.string()})).exit_code, 0);
+  ASSERT_EQ(run_cli(args({"--tolerance", "3", "--out", mm2.string()})).exit_code, 0);
   const RunResult rm =
-      run_cli(args({"--units", "m,deg", "--tolerance", "0.003", "--out", m.string()}), dir);
+      run_cli(args({"--units", "m,deg", "--tolerance", "0.003", "--out", m.string()}));
   ASSERT_EQ(rm.exit_code, 0) << rm.err;
-  EXPECT_EQ(read_bytes(mm), read_bytes(mm2));
+  EXPECT_EQ(read_text(mm), read_text(mm2));
   const ex::TriangleMesh a = ex::read_mesh(mm.string()), b = ex::read_mesh(m.string());
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
   ASSERT_EQ(a.triangles, b.triangles);
   for (std::size_t k = 0; k < a.vertices.size(); ++k) {
     EXPECT_LE((a.vertices[k] - 1e3 * b.vertices[k]).norm(), 1e-9 * a.vertices[k].norm() + 1e-12);
   }
-  EXPECT_NE(read_bytes(m).find("# units: m\n"), std::string::npos);
-  EXPECT_NE(read_bytes(mm).find("# units: mm\n"), std::string::npos);
-  EXPECT_NE(read_bytes(mm).find("# tolerance: 3 mm\n"), std::string::npos);
+  EXPECT_NE(read_text(m).find("# units: m\n"), std::string::npos);
+  EXPECT_NE(read_text(mm).find("# units: mm\n"), std::string::npos);
+  EXPECT_NE(read_text(mm).find("# tolerance: 3 mm\n"), std::string::npos);
 }
 
 // Bad input: exit 2, the message names the option, and no file (not even a partial one).
@@ -444,14 +385,13 @@ TEST(ExportCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
     std::vector<std::string> a = {"export", kPrototype};
     a.insert(a.end(), c.args.begin(), c.args.end());
     a.insert(a.end(), {"--out", file.string()});
-    const RunResult r = run_cli(a, dir);
+    const RunResult r = run_cli(a);
     EXPECT_EQ(r.exit_code, 2) << c.option << ": " << r.err;
     EXPECT_NE(r.err.find(c.option), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(file)) << c.option;
   }
   const RunResult r = run_cli({"export", kPrototype, "--what", "workspace", "--format", "stl",
-                               "--out", (dir / "missing" / "x.stl").string()},
-                              dir);
+                               "--out", (dir / "missing" / "x.stl").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
   // No temporary file is left behind either.
@@ -466,8 +406,7 @@ TEST(ExportCli, Locus1WithVerticalPlatformIsARuntimeFailure) {
   TempDir dir;
   const fs::path file = dir / "v.stl";
   const RunResult r = run_cli({"export", kPrototype, "--what", "locus1", "--orientation",
-                               "0,0,90", "--format", "stl", "--out", file.string()},
-                              dir);
+                               "0,0,90", "--format", "stl", "--out", file.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("vertical"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(file));
