@@ -148,49 +148,45 @@ CoupledWorkspace coupled_workspace(const geometry::Mechanism& m, double x, doubl
     return true;
   };
 
+  // One plane: the section around the current centre (xc, yc), stored with that centre; the
+  // centre then moves to the section's centroid (S5, S11). False when the section degenerates.
+  auto advance = [&](double z, double& xc, double& yc, std::vector<CoupledSection>& out) {
+    CoupledSection s;
+    const bool ok = section(z, xc, yc, s);
+    const double next_x = s.centre_x, next_y = s.centre_y;
+    s.centre_x = xc;
+    s.centre_y = yc;
+    out.push_back(s);
+    if (ok) {
+      xc = next_x;
+      yc = next_y;
+    }
+    return ok;
+  };
   // Phase I (S3-S7): upwards from z_c.
   std::vector<CoupledSection> up, down;
   double xc = 0.0, yc = 0.0;
   double xc0 = 0.0, yc0 = 0.0;
   for (int k = 0; k <= o.n_z; ++k) {
-    const double z = w.z_c + k * w.dz;
-    CoupledSection s;
-    const double cx = xc, cy = yc;
-    const bool ok = section(z, cx, cy, s);
-    const double next_x = s.centre_x, next_y = s.centre_y;
-    s.centre_x = cx;
-    s.centre_y = cy;
-    up.push_back(s);
-    if (!ok) {
+    if (!advance(w.z_c + k * w.dz, xc, yc, up)) {
       w.top_degenerate = true;
       break;
     }
     if (k == 0) {
-      xc0 = next_x;
-      yc0 = next_y;
+      xc0 = xc;
+      yc0 = yc;
     }
-    xc = next_x;
-    yc = next_y;
   }
-  // Phase II (S8-S13): downwards from z_c - dz.
+  // Phase II (S8-S13): downwards from z_c - dz, from the centroid of the section at z_c.
   xc = xc0;
   yc = yc0;
   for (int k = 1; k <= o.n_z; ++k) {
     const double z = w.z_c - k * w.dz;
     if (z < 0.0) break;
-    CoupledSection s;
-    const double cx = xc, cy = yc;
-    const bool ok = section(z, cx, cy, s);
-    const double next_x = s.centre_x, next_y = s.centre_y;
-    s.centre_x = cx;
-    s.centre_y = cy;
-    down.push_back(s);
-    if (!ok) {
+    if (!advance(z, xc, yc, down)) {
       w.bottom_degenerate = true;
       break;
     }
-    xc = next_x;
-    yc = next_y;
   }
   // Phase III (S14): sections in increasing z.
   for (auto it = down.rbegin(); it != down.rend(); ++it) w.sections.push_back(*it);

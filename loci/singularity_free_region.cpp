@@ -262,10 +262,9 @@ SingularityFreeRegion singularity_free_region(const DenseLocus& L, const Eigen::
   R.in_region[s0] = 1;
   queue.push_back(s0);
   const int stride[3] = {n1 * n2, n2, 1};
-  while (!queue.empty()) {
-    const std::size_t v = queue.front();
-    queue.pop_front();
-    ++R.voxels;
+  // Calls f(w, blocked edge?, dir) for the face neighbours w of voxel v that have the region's
+  // sign (dir = +1 when w follows v along its axis).
+  auto for_each_neighbour = [&](std::size_t v, auto&& f) {
     const int ijk[3] = {static_cast<int>(v) / stride[0], (static_cast<int>(v) / stride[1]) % n1,
                         static_cast<int>(v) % n2};
     for (int d = 0; d < 3; ++d) {
@@ -274,29 +273,27 @@ SingularityFreeRegion singularity_free_region(const DenseLocus& L, const Eigen::
         if (m < 0 || m >= grid.n[static_cast<std::size_t>(d)]) continue;
         const std::size_t w = static_cast<std::size_t>(static_cast<long>(v) + dir * stride[d]);
         if (state[w] != R.sign) continue;
-        const std::size_t edge = dir > 0 ? v : w;
-        if (blocked[d][edge]) continue;
-        if (R.in_region[w]) continue;
-        R.in_region[w] = 1;
-        queue.push_back(w);
+        f(w, blocked[d][dir > 0 ? v : w] != 0, dir);
       }
     }
+  };
+  while (!queue.empty()) {
+    const std::size_t v = queue.front();
+    queue.pop_front();
+    ++R.voxels;
+    for_each_neighbour(v, [&](std::size_t w, bool edge_blocked, int) {
+      if (edge_blocked || R.in_region[w]) return;
+      R.in_region[w] = 1;
+      queue.push_back(w);
+    });
   }
   // Blocked edges between two centres of the region's sign, at least one in the region: each
   // counted once (from its lower end when both are in the region).
   for (std::size_t v = 0; v < N; ++v) {
     if (!R.in_region[v]) continue;
-    const int ijk[3] = {static_cast<int>(v) / stride[0], (static_cast<int>(v) / stride[1]) % n1,
-                        static_cast<int>(v) % n2};
-    for (int d = 0; d < 3; ++d) {
-      for (int dir : {-1, 1}) {
-        const int m = ijk[d] + dir;
-        if (m < 0 || m >= grid.n[static_cast<std::size_t>(d)]) continue;
-        const std::size_t w = static_cast<std::size_t>(static_cast<long>(v) + dir * stride[d]);
-        if (state[w] != R.sign || !blocked[d][dir > 0 ? v : w]) continue;
-        if (dir > 0 || !R.in_region[w]) ++R.sliver_edges;
-      }
-    }
+    for_each_neighbour(v, [&](std::size_t w, bool edge_blocked, int dir) {
+      if (edge_blocked && (dir > 0 || !R.in_region[w])) ++R.sliver_edges;
+    });
   }
   R.volume = static_cast<double>(R.voxels) * vv;
   return R;
