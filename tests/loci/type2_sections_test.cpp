@@ -4,6 +4,7 @@
 #include "loci/type2_sections.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +59,9 @@ Subject subject(const std::string& label, const geometry::Mechanism& m, Actuatio
   const auto sc = c == ActuationCase::case1 ? symbolic::ActuationCase::case1
                                             : symbolic::ActuationCase::case2;
   const symbolic::Polynomial d = symbolic::type2_determinant(symbolic::mechanism_legs(m), sc);
-  const std::string path = ::testing::TempDir() + "/pmloci_sections_test.loci.json";
+  // One file per process: ctest runs the tests of this binary in parallel processes.
+  const std::string path = ::testing::TempDir() + "/pmloci_sections_test_" +
+                           std::to_string(::getpid()) + ".loci.json";
   {
     nlohmann::json j;
     j[c == ActuationCase::case1 ? "case1" : "case2"] =
