@@ -22,10 +22,8 @@ add_library(pmloci_cli STATIC
 target_include_directories(pmloci_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pmloci_cli PUBLIC
   pmloci::geometry pmloci::geometry_exact pmloci::loci pmloci::plotting pmloci::stiffness pmloci::symbolic CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE pmloci_warnings)
-target_compile_definitions(pmloci_cli PUBLIC
-  PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}"
-  PMLOCI_VERSION="${PROJECT_VERSION}"
-  PMLOCI_GENERATED_DIR="${PROJECT_SOURCE_DIR}/loci/generated")
+# Data files are found at run time (geometry/data_dir.hpp), never through a compiled-in path.
+target_compile_definitions(pmloci_cli PUBLIC PMLOCI_VERSION="${PROJECT_VERSION}")
 
 add_executable(pmloci main.cpp)
 target_link_libraries(pmloci PRIVATE pmloci_cli pmloci_warnings)
@@ -41,4 +39,9 @@ if(PMLOCI_WITH_MPI)
   else()
     message(STATUS "pmloci: MPI not found; pmloci-mpi is not built")
   endif()
+endif()
+
+install(TARGETS pmloci RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET pmloci_mpi)
+  install(TARGETS pmloci_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

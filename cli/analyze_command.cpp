@@ -44,6 +44,7 @@
 #include "cli/mesh_export.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/jacobians.hpp"
+#include "geometry/mechanism_io.hpp"
 #include "cli/report.hpp"
 #include "cli/type2_figures.hpp"
 #include "geometry/exact/exact_line.hpp"
@@ -74,7 +75,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct AnalyzeOptions {
-  std::string mechanism = PMLOCI_DATA_DIR "/mechanisms/prototype_table_3_1.json";
+  std::string mechanism = default_data_file("mechanisms/prototype_table_3_1.json");
   std::string out = "pmloci-out";
   std::string orientation;
   std::string characteristic_length;
@@ -724,6 +725,7 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
 
 void run_analyze(const AnalyzeOptions& options) {
   const Context context = make_context(options.mechanism, options.common);
+  g::require_three_actuated_legs(context.mechanism, context.mechanism_path);
   const double length = characteristic_length(options.characteristic_length, context);
   std::error_code ec;
   if (options.out.empty()) throw usage_error("--out: empty path; expected a directory");

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <system_error>
 
+#include "geometry/data_dir.hpp"
 #include "geometry/mechanism_io.hpp"
 #include "geometry/orientation.hpp"
 
@@ -52,6 +53,22 @@ bool is_length_column(std::size_t index) { return index < 3; }
 CliError usage_error(const std::string& message) { return CliError(kExitUsage, message); }
 
 CliError runtime_failure(const std::string& message) { return CliError(kExitFailure, message); }
+
+std::string default_data_file(const std::string& relative) {
+  try {
+    return (geometry::data_dir() / relative).string();
+  } catch (const std::runtime_error&) {
+    return "$PMLOCI_DATA_DIR/" + relative;
+  }
+}
+
+std::string version_text() {
+  try {
+    return std::string(PMLOCI_VERSION) + " (data: " + geometry::data_dir().string() + ")";
+  } catch (const std::runtime_error& e) {
+    return std::string(PMLOCI_VERSION) + " (" + e.what() + ")";
+  }
+}
 
 void add_model_options(CLI::App& app, CommonOptions& options) {
   app.add_option("--units", options.units,

@@ -47,6 +47,13 @@ CliError usage_error(const std::string& message);
 /// Runtime failure (exit code 1).
 CliError runtime_failure(const std::string& message);
 
+/// `relative` inside the run-time data directory (geometry::data_dir(): $PMLOCI_DATA_DIR, the
+/// installed share/pmloci, or the build tree's data/); "$PMLOCI_DATA_DIR/<relative>" when there is
+/// none, so that loading the default names what is missing.
+std::string default_data_file(const std::string& relative);
+/// "<version> (data: <data directory>)" for --version.
+std::string version_text();
+
 /// Euler-angle convention of poses on the command line and in outputs.
 enum class EulerConvention {
   standard,  ///< eq. (1.1): Q = Rz(phi) Rx(theta) Ry(psi)

@@ -61,7 +61,9 @@ struct Options {
 void run(const Options& o) {
   const geometry::Mechanism m = [&] {
     try {
-      return geometry::load_mechanism(o.mechanism);
+      geometry::Mechanism loaded = geometry::load_mechanism(o.mechanism);
+      geometry::require_three_actuated_legs(loaded, o.mechanism);
+      return loaded;
     } catch (const geometry::MechanismFileError& e) {
       throw usage_error(e.what());
     }

@@ -7,6 +7,7 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/common.hpp"
 
 int main(int argc, char** argv) {
   namespace cli = pmloci::cli;
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
       "the mechanism file's units); legs are numbered from 1 in joint names (theta_12 = leg 1, "
       "theta2).",
       "pmloci"};
-  app.set_version_flag("--version", PMLOCI_VERSION);
+  app.set_version_flag("--version", cli::version_text());
   app.require_subcommand(1);
   cli::add_ik_command(app);
   cli::add_jacobian_command(app);

@@ -17,6 +17,7 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "loci/design_sweep.hpp"
 
 namespace {
@@ -135,7 +136,7 @@ int main(int argc, char** argv) {
                  ": the design sweep of `pmloci sweep` distributed over MPI processes "
                  "(mpirun -np N pmloci-mpi sweep ...); same options, same output file",
                  "pmloci-mpi"};
-    app.set_version_flag("--version", PMLOCI_VERSION);
+    app.set_version_flag("--version", pmloci::cli::version_text());
     app.require_subcommand(1);
     pmloci::cli::SweepBackend backend;
     backend.evaluate = evaluate_distributed;

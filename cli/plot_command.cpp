@@ -186,7 +186,8 @@ void run_coupled(const PlotOptions& o, const Context& context) {
   const plotting::CoupledWorkspaceFigure f =
       plotting::plot_coupled_workspace(w, o.out, "coupled_workspace", context.mechanism.name, fo);
   std::cout << "pmloci plot: wrote " << f.svg << ", " << f.png << " (script " << f.script
-            << ", data " << f.data << "); V2 = " << number_text(w.volume) << " m rad^2 (3.21), "
+            << ", data " << f.data << "); V2 = " << number_text(w.volume * out_length(1.0, u) * out_angle(1.0, u) * out_angle(1.0, u))
+            << " " << len << "*" << ang << "^2 (3.21), "
             << f.surface_rows << " z-sections from " << number_text(out_length(w.z_min, u))
             << " to " << number_text(out_length(w.z_max, u)) << " " << len << ", max theta "
             << number_text(out_angle(w.max_theta, u)) << " " << ang

@@ -31,7 +31,7 @@ namespace s = pmloci::stiffness;
 struct StiffnessOptions {
   std::string mechanism;
   std::string pose;
-  std::string model = PMLOCI_DATA_DIR "/stiffness/five_bar_prototype.json";
+  std::string model = default_data_file("stiffness/five_bar_prototype.json");
   std::string legs;
   std::string characteristic_length;
   std::string direction = "0,0,1";

@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -25,6 +27,22 @@ namespace pmloci::cli {
 namespace {
 
 std::atomic<bool> g_cancel{false};
+
+/// The design axes (with more than one node) on whose first or last node the grid point `index`
+/// lies, e.g. "alpha1 at its upper bound": an optimum there may lie outside the grid.
+std::vector<std::string> grid_edges(const loci::SweepSpec& spec, std::size_t index) {
+  const std::size_t nr = spec.r.size(), na1 = spec.alpha1.size();
+  const std::size_t at[3] = {(index / nr) % na1, index / (nr * na1), index % nr};
+  const std::size_t n[3] = {na1, spec.alpha2.size(), nr};
+  const char* names[3] = {"alpha1", "alpha2", "r"};
+  std::vector<std::string> out;
+  for (int k = 0; k < 3; ++k) {
+    if (n[k] < 2) continue;
+    if (at[k] == 0) out.push_back(std::string(names[k]) + " at its lower bound");
+    if (at[k] + 1 == n[k]) out.push_back(std::string(names[k]) + " at its upper bound");
+  }
+  return out;
+}
 
 extern "C" void on_sigint(int) { g_cancel.store(true); }
 
@@ -187,7 +205,10 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
                          {"volume", e.volume * vf}, {"active_constraints", c}});
     }
     j["entries"] = entries;
-    if (best >= 0) j["best_index"] = res.entries[static_cast<std::size_t>(best)].index;
+    if (best >= 0) {
+      j["best_index"] = res.entries[static_cast<std::size_t>(best)].index;
+      j["best_on_grid_edge"] = grid_edges(spec, res.entries[static_cast<std::size_t>(best)].index);
+    }
     text = j.dump(2) + "\n";
   }
   write_file_atomically(o.out, text);
@@ -224,6 +245,9 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
     std::cout << "; largest " << loci::to_string(spec.volume) << " = " << e.volume * vf << " " << vunit
               << " at alpha1 = " << out_angle(e.alpha1, u) << ", alpha2 = " << out_angle(e.alpha2, u)
               << " " << ang << ", r = " << out_length(e.r, u) << " " << len;
+    const std::vector<std::string> edges = grid_edges(spec, e.index);
+    for (std::size_t k = 0; k < edges.size(); ++k) std::cout << (k ? ", " : " (on the edge of the grid: ") << edges[k];
+    if (!edges.empty()) std::cout << "; the optimum may lie outside the grid: extend that range)";
   }
   std::cout << "; wrote " << o.out << "\n";
 }

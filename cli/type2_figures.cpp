@@ -6,6 +6,7 @@
 
 #include "cli/common.hpp"
 #include "cli/derive.hpp"
+#include "geometry/data_dir.hpp"
 #include "loci/design_sweep.hpp"
 
 namespace pmloci::cli {
@@ -27,7 +28,7 @@ Type2Loci load_or_derive_loci(const g::Mechanism& m, const std::string& mechanis
          {std::pair<std::string, std::string>{"gen.hpp", "C++ kernels (symbolic b, r)"},
           {"gen.tex", "LaTeX of the loci"},
           {"gen.txt", "text for Maple, Mathematica, SymPy"}}) {
-      const fs::path source = fs::path(PMLOCI_GENERATED_DIR) / ("type2_family." + ext);
+      const fs::path source = pmloci::geometry::generated_dir() / ("type2_family." + ext);
       std::error_code ec;
       if (!fs::is_regular_file(source, ec)) continue;
       const std::string name = "type2_family." + ext;

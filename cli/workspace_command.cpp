@@ -202,7 +202,7 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
   j["boundary_csv"] = csv_path;
   const std::string json_path = (std::filesystem::path(o.out) / "workspace.json").string();
   write_file_atomically(json_path, j.dump(2) + "\n");
-  std::cout << "pmloci workspace: V1 = " << w.volume << " m^3";
+  std::cout << "pmloci workspace: V1 = " << w.volume * f * f * f << " " << unit_power(len, 3);
   for (int k = 0; k <= loci::kConstraintKinds; ++k) {
     const int c = w.active_counts[static_cast<std::size_t>(k)];
     if (c > 0) std::cout << ", " << loci::to_string(static_cast<loci::ConstraintKind>(k)) << " " << c;
@@ -277,8 +277,9 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
   j["surface_csv"] = csv_path;
   const std::string json_path = (std::filesystem::path(o.out) / "coupled.json").string();
   write_file_atomically(json_path, j.dump(2) + "\n");
-  std::cout << "pmloci workspace --coupled: V2 = " << w.volume << " m rad^2, z in [" << w.z_min
-            << ", " << w.z_max << "] m, max theta " << w.max_theta * 180 / M_PI << " deg; wrote "
+  std::cout << "pmloci workspace --coupled: V2 = " << w.volume * fl * fa * fa << " " << len << "*" << ang
+            << "^2, z in [" << out_length(w.z_min, u) << ", " << out_length(w.z_max, u) << "] " << len
+            << ", max theta " << out_angle(w.max_theta, u) << " " << ang << "; wrote "
             << json_path << ", " << csv_path << "\n";
 }
 
@@ -375,8 +376,9 @@ void run_shells(const WorkspaceOptions& o, const Context& context) {
                  {"sections", v.sections}};
   const std::string json_path = (std::filesystem::path(o.out) / "shell_sections.json").string();
   write_file_atomically(json_path, j.dump(2) + "\n");
-  std::cout << "pmloci workspace --shells: volume " << v.volume << " m^3 (error bound "
-            << v.error_bound << " m^3, z in [" << v.z_min << ", " << v.z_max << "] m), "
+  std::cout << "pmloci workspace --shells: volume " << v.volume * f * f * f << " " << unit_power(len, 3)
+            << " (error bound " << v.error_bound * f * f * f << " " << unit_power(len, 3) << ", z in ["
+            << out_length(v.z_min, u) << ", " << out_length(v.z_max, u) << "] " << len << "), "
             << z.size() << " exact sections; wrote " << json_path << "\n";
 }
 

@@ -761,4 +761,18 @@ std::string mechanism_to_json(const Mechanism& m, const Units& units) {
   return doc.dump(2, ' ', false, ordered::error_handler_t::replace) + "\n";
 }
 
+void require_three_actuated_legs(const Mechanism& m, const std::string& origin) {
+  int actuated_legs = 0;
+  for (const Leg& leg : m.legs) actuated_legs += leg.actuated.empty() ? 0 : 1;
+  if (actuated_legs == 3) return;
+  throw MechanismFileError(
+      origin, "/legs",
+      std::to_string(m.legs.size()) + " legs, " + std::to_string(actuated_legs) +
+          " of them actuated (" + std::to_string(m.actuated_count()) +
+          " actuated joints): the Type II loci (derive, analyze) are derived for the thesis's "
+          "actuation cases 1 and 2, two actuated joints in each of exactly 3 legs (the other legs "
+          "passive, \"actuated\": []); ik, jacobian, fk, classify, workspace, dexterity and stiffness "
+          "accept this file; expected 3 actuated legs");
+}
+
 }  // namespace pmloci::geometry

@@ -38,4 +38,10 @@ Mechanism parse_mechanism(const std::string& text, const std::string& origin = "
 /// Writes the general (per-leg) form in `units` as JSON text; parse_mechanism() reads it back.
 std::string mechanism_to_json(const Mechanism& m, const Units& units);
 
+/// The Type II loci of `pmloci derive` and `pmloci analyze` (thesis chapter 4) are those of the
+/// actuation cases 1 (theta_i2, theta_i3) and 2 (theta_i1, Dtheta_i3) of three actuated legs
+/// (eqs. (4.2), (4.29)); other legs must be passive. @throws MechanismFileError naming `origin`,
+/// "/legs", what the file has and what is supported, when `m` has not exactly three actuated legs.
+void require_three_actuated_legs(const Mechanism& m, const std::string& origin);
+
 }  // namespace pmloci::geometry

@@ -8,3 +8,4 @@ add_library(pmloci::loci ALIAS pmloci_loci)
 target_include_directories(pmloci_loci PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)
 target_link_libraries(pmloci_loci PUBLIC pmloci::geometry Threads::Threads PRIVATE nlohmann_json::nlohmann_json pmloci_warnings)
+pmloci_install_module(pmloci_loci loci)

@@ -8,3 +8,4 @@ add_library(pmloci::plotting ALIAS pmloci_plotting)
 target_include_directories(pmloci_plotting PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)
 target_link_libraries(pmloci_plotting PUBLIC pmloci::loci pmloci::stiffness PRIVATE pmloci_warnings)
+pmloci_install_module(pmloci_plotting plotting)

@@ -310,10 +310,10 @@ CoupledWorkspaceFigure plot_coupled_workspace(const loci::CoupledWorkspace& w,
      << paths.script_name() << "\n"
      << "datafile = " << detail::gnuplot_quoted(paths.data_name()) << "\n"
      << "set terminal svg size " << width
-     << ",560 dynamic font 'Helvetica,11'\nset termoption noenhanced\nset output "
+     << ",560 dynamic font 'DejaVu Sans,11'\nset termoption noenhanced\nset output "
      << detail::gnuplot_quoted(paths.svg_name()) << "\n"
      << body.str() << "reset\nset terminal pngcairo size " << width
-     << ",560 font 'Helvetica,11'\nset termoption noenhanced\nset output "
+     << ",560 font 'DejaVu Sans,11'\nset termoption noenhanced\nset output "
      << detail::gnuplot_quoted(paths.png_name()) << "\n"
      << body.str();
   detail::write_text_file(fig.script, gp.str());

@@ -10,3 +10,4 @@ target_include_directories(pmloci_stiffness PUBLIC
 target_link_libraries(pmloci_stiffness
   PUBLIC pmloci::geometry Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json pmloci_warnings)
+pmloci_install_module(pmloci_stiffness stiffness)

@@ -18,3 +18,4 @@ target_link_libraries(pmloci_derive_loci PRIVATE pmloci_symbolic pmloci_warnings
 add_custom_target(pmloci_regen
   COMMAND pmloci_derive_loci --out ${PROJECT_SOURCE_DIR}/loci/generated
   COMMENT "Regenerating loci/generated/*.gen.hpp")
+pmloci_install_module(pmloci_symbolic symbolic)

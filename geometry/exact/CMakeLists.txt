@@ -17,3 +17,4 @@ add_library(pmloci::geometry_exact ALIAS pmloci_geometry_exact)
 target_link_libraries(pmloci_geometry_exact
   PUBLIC pmloci::geometry CGAL::CGAL
   PRIVATE pmloci_warnings)
+pmloci_install_module(pmloci_geometry_exact geometry_exact)

@@ -64,3 +64,13 @@ target_link_libraries(pmloci_plot_cli_tests PRIVATE pmloci::plotting nlohmann_js
 target_compile_definitions(pmloci_plot_cli_tests PRIVATE PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>" PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 add_dependencies(pmloci_plot_cli_tests pmloci)
 gtest_discover_tests(pmloci_plot_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+
+# Outputs as a newcomer reads them (tests/cli/frictions_test.cmake): reproducible tracked figures,
+# units of printed volumes, the sweep's optimum on the edge of its grid, a 6-leg file.
+foreach(check plot_reproducible units_labels sweep_edge six_legs)
+  add_test(NAME cli.frictions.${check}
+           COMMAND ${CMAKE_COMMAND} -DPMLOCI=$<TARGET_FILE:pmloci> -DDATA=${PMLOCI_DATA_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/frictions_${check} -DCHECK=${check}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/frictions_test.cmake)
+  set_tests_properties(cli.frictions.${check} PROPERTIES LABELS "cli" TIMEOUT 300)
+endforeach()

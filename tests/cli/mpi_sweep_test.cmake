@@ -6,10 +6,11 @@
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(common_args sweep "${MECH}" --alpha1 20:45:3 --r 400:504:2 --resolution 19,13)
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
-set(ENV{OMPI_MCA_btl_vader_single_copy_mechanism} none)
-set(ENV{OMPI_MCA_rmaps_base_oversubscribe} 1)
+# The README's command, `mpirun --allow-run-as-root -np 2 pmloci-mpi sweep ...`, as it is: it
+# runs as root (CI, the README's set-up) and as a user; no environment variable helps it here.
+unset(ENV{OMPI_ALLOW_RUN_AS_ROOT})
+unset(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM})
+set(mpirun "${MPIEXEC}" --allow-run-as-root -np 2)
 
 function(run_and_compare tag)
   execute_process(COMMAND "${PMLOCI}" ${common_args} ${ARGN} --threads 1 --out "${WORK}/${tag}_single.json"
@@ -17,7 +18,7 @@ function(run_and_compare tag)
   if(NOT rc_single EQUAL 0)
     message(FATAL_ERROR "pmloci sweep failed (${rc_single}): ${out_single} ${err_single}")
   endif()
-  execute_process(COMMAND "${MPIEXEC}" -np 2 --bind-to none "${PMLOCI_MPI}" ${common_args} ${ARGN} --threads 1
+  execute_process(COMMAND ${mpirun} "${PMLOCI_MPI}" ${common_args} ${ARGN} --threads 1
                           --out "${WORK}/${tag}_mpi.json"
                   RESULT_VARIABLE rc_mpi OUTPUT_VARIABLE out_mpi ERROR_VARIABLE err_mpi)
   if(NOT rc_mpi EQUAL 0)
@@ -39,7 +40,7 @@ run_and_compare(full)
 run_and_compare(range --range 1:4)
 
 # Bad input is reported once per rank with exit code 2 and no file.
-execute_process(COMMAND "${MPIEXEC}" -np 2 --bind-to none "${PMLOCI_MPI}" ${common_args} --volume v3
+execute_process(COMMAND ${mpirun} "${PMLOCI_MPI}" ${common_args} --volume v3
                         --out "${WORK}/bad.json"
                 RESULT_VARIABLE rc_bad ERROR_VARIABLE err_bad OUTPUT_QUIET)
 if(rc_bad EQUAL 0 OR NOT err_bad MATCHES "--volume")
