@@ -520,7 +520,8 @@ Mechanism read_document(const json& doc, const std::string& origin) {
   }
   r.check_keys(doc, "",
                {"format", "name", "source", "notes", "units", "link_diameter",
-                "characteristic_length", "legs", "equilateral"});
+                "characteristic_length", "legs", "equilateral", "dynamics"});
+  // "dynamics" (optional): the inertial model, read and validated by pmloci::dynamics.
 
   Mechanism m;
   m.name = r.string_value(r.need(doc, "", "name", "a string (the mechanism's name)"), "/name",
