@@ -29,3 +29,7 @@ target_compile_definitions(pmloci_workspace_bench PRIVATE PMLOCI_DATA_DIR="${PML
 add_executable(pmloci_stiffness_bench stiffness_bench.cpp)
 target_link_libraries(pmloci_stiffness_bench PRIVATE pmloci::stiffness benchmark::benchmark pmloci_warnings)
 target_compile_definitions(pmloci_stiffness_bench PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
+
+add_executable(pmloci_dynamics_bench dynamics_bench.cpp)
+target_link_libraries(pmloci_dynamics_bench PRIVATE pmloci::dynamics benchmark::benchmark pmloci_warnings)
+target_compile_definitions(pmloci_dynamics_bench PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
