@@ -20,3 +20,4 @@ target_include_directories(pmloci_dynamics PUBLIC
 target_link_libraries(pmloci_dynamics
   PUBLIC pmloci::geometry Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json pmloci_warnings)
+pmloci_install_module(pmloci_dynamics dynamics)

@@ -26,6 +26,7 @@ file(RENAME "${staged}" "${prefix}")
 foreach(f include/pmloci/geometry/jacobians.hpp include/pmloci/geometry/actuated_line_basis.hpp
           include/pmloci/geometry/exact/exact_line.hpp include/pmloci/loci/generated/type2_family.gen.hpp
           include/pmloci/stiffness/vjm_chain.hpp include/pmloci/plotting/gnuplot.hpp
+          include/pmloci/dynamics/inverse_dynamics.hpp
           lib/cmake/pmloci/pmlociConfig.cmake lib/cmake/pmloci/pmlociConfigVersion.cmake
           share/pmloci/mechanisms/figure_b207_r300.json share/pmloci/stiffness/five_bar_prototype.json
           share/pmloci/generated/type2_family.gen.tex bin/pmloci)
