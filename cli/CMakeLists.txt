@@ -4,6 +4,7 @@
 add_library(pmloci_cli STATIC
   app.cpp
   common.cpp
+  output_files.cpp
   ik_command.cpp
   jacobian_command.cpp
   fk_command.cpp

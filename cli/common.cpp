@@ -14,6 +14,8 @@
 #include <iostream>
 #include <system_error>
 
+#include "cli/derive.hpp"
+#include "cli/output_files.hpp"
 #include "geometry/mechanism_io.hpp"
 #include "geometry/orientation.hpp"
 
@@ -76,7 +78,7 @@ void add_output_options(CLI::App& app, CommonOptions& options) {
       ->check(CLI::IsMember({"json", "csv"}))
       ->capture_default_str();
   app.add_option("--output", options.output,
-                 "Output file, written atomically (numbers in the --units units). Default: stdout");
+                 "Output file, written atomically (numbers in the --units units); - or default: stdout");
 }
 
 Context make_context(const std::string& mechanism_path, const CommonOptions& options) {
@@ -239,6 +241,14 @@ PoseInput parse_pose(const std::string& text, const std::string& option, const g
 
 std::vector<PoseInput> read_poses_csv(const std::string& path, const g::Units& units,
                                       EulerConvention euler) {
+  std::vector<PoseInput> poses;
+  for_each_pose_csv(path, units, euler, [&poses](const PoseInput& p) { poses.push_back(p); });
+  return poses;
+}
+
+std::size_t for_each_pose_csv(const std::string& path, const g::Units& units,
+                              EulerConvention euler,
+                              const std::function<void(const PoseInput&)>& visit) {
   const std::string header_form = "a header line with the columns x,y,z,phi,theta,psi";
   std::error_code ec;
   if (!fs::exists(path, ec)) {
@@ -252,7 +262,7 @@ std::vector<PoseInput> read_poses_csv(const std::string& path, const g::Units& u
     throw usage_error(path + ": cannot open: " + std::strerror(errno) + "; expected a CSV file");
   }
 
-  std::vector<PoseInput> poses;
+  std::size_t count = 0;
   // column_of[k] = index of the CSV column holding pose value k (x, y, z, phi, theta, psi).
   std::array<std::size_t, 6> column_of{};
   std::size_t column_count = 0;
@@ -321,15 +331,16 @@ std::vector<PoseInput> read_poses_csv(const std::string& path, const g::Units& u
           parse_number(fields[column_of[k]], where + ": column " + in_quotes(kPoseColumns[k]),
                        "a finite number in " + unit);
     }
-    poses.push_back(pose_from_values(values, units, euler));
+    visit(pose_from_values(values, units, euler));
+    ++count;
   }
   if (in.bad()) throw usage_error(path + ": read error: " + std::strerror(errno));
   if (!have_header) throw usage_error(path + ": no header line; expected " + header_form);
-  if (poses.empty()) {
+  if (count == 0) {
     throw usage_error(path + ": no poses after the header; expected one pose per line in " +
                       units_pair(units));
   }
-  return poses;
+  return count;
 }
 
 std::vector<PoseInput> poses_from_options(const std::string& pose_text,
@@ -443,6 +454,7 @@ std::string csv_line(const std::vector<std::string>& fields) {
 }
 
 void check_output_path(const std::string& path, const std::string& option) {
+  if (path == "-") return;
   const fs::path target(path);
   std::error_code ec;
   if (!target.has_filename()) {
@@ -459,57 +471,25 @@ void check_output_path(const std::string& path, const std::string& option) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  std::string name = path + ".tmp-XXXXXX";
-  std::vector<char> buffer(name.begin(), name.end());
-  buffer.push_back('\0');
-  const int fd = ::mkstemp(buffer.data());
-  if (fd < 0) {
-    throw runtime_failure(
-        path + ": cannot create a temporary file in its directory: " + std::strerror(errno));
-  }
-  const std::string temporary(buffer.data());
-  const auto fail = [&](const std::string& what, int error) {
-    ::close(fd);
-    ::unlink(temporary.c_str());
-    return runtime_failure(path + ": " + what + ": " + std::strerror(error));
-  };
-  // mkstemp creates the file with mode 0600; give it the permissions of an ordinary new file.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  if (::fchmod(fd, static_cast<mode_t>(0666 & ~mask)) != 0)
-    throw fail("cannot set permissions", errno);
-  const char* data = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw fail("write failed", errno);
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  if (::close(fd) != 0) {
-    const int error = errno;
-    ::unlink(temporary.c_str());
-    throw runtime_failure(path + ": write failed: " + std::strerror(error));
-  }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    ::unlink(temporary.c_str());
-    throw runtime_failure(path + ": cannot rename the temporary file into place: " + ec.message());
-  }
+  OutputFile file(path, "output file");
+  file.write(text);
+  file.commit();
 }
 
 void write_output(const Context& context, const std::string& text) {
-  if (context.output.empty()) {
-    std::cout << text;
-    std::cout.flush();
-    if (!std::cout) throw runtime_failure("stdout: write failed");
-    return;
-  }
-  write_file_atomically(context.output, text);
+  write_file_atomically(context.output.empty() ? "-" : context.output, text);
+}
+
+void check_locus_table_mechanism(const loci::LocusTableFile& table, const std::string& table_path,
+                                 const std::string& option, const Context& context) {
+  const std::string print = mechanism_fingerprint(g::load_mechanism(context.mechanism_path));
+  if (table.mechanism_fingerprint == print) return;
+  throw usage_error(option + ": " + table_path + " was derived for mechanism " +
+                    in_quotes(table.mechanism_name) + " (fingerprint " +
+                    table.mechanism_fingerprint + "), not for " + context.mechanism_path + " (" +
+                    in_quotes(context.mechanism.name) + ", fingerprint " + print +
+                    "); expected the table of this mechanism: pmloci derive " +
+                    context.mechanism_path + " --out DIR");
 }
 
 std::string ik_reason(const g::InverseKinematics& ik) {

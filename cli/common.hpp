@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,7 @@
 #include "geometry/mechanism.hpp"
 #include "geometry/pose.hpp"
 #include "geometry/units.hpp"
+#include "loci/locus_table_file.hpp"
 
 namespace pmloci::cli {
 
@@ -62,7 +64,7 @@ struct CommonOptions {
   std::string euler = "standard";
   std::string actuation;  ///< --actuation; empty: the mechanism file's actuation
   std::string format = "json";
-  std::string output;  ///< --output FILE; empty: stdout
+  std::string output;  ///< --output FILE; empty or "-": stdout
 };
 
 /// Adds --units, --euler and --actuation to `app`.
@@ -143,6 +145,14 @@ PoseInput parse_pose(const std::string& text, const std::string& option,
 std::vector<PoseInput> read_poses_csv(const std::string& path, const geometry::Units& units,
                                       EulerConvention euler);
 
+/// Reads a poses CSV file as read_poses_csv() does, calling `visit` for each pose in file order
+/// instead of storing them (memory independent of the number of poses); returns their number.
+/// @throws CliError (exit 2) naming the file, line and column (after the poses before it were
+/// visited).
+std::size_t for_each_pose_csv(const std::string& path, const geometry::Units& units,
+                              EulerConvention euler,
+                              const std::function<void(const PoseInput&)>& visit);
+
 /// The poses of --pose or --poses (exactly one of them must be given).
 /// @throws CliError (exit 2).
 std::vector<PoseInput> poses_from_options(const std::string& pose_text,
@@ -190,17 +200,25 @@ std::string csv_number(double value);
 /// Joins fields into one CSV line (with the trailing newline); fields never contain commas.
 std::string csv_line(const std::vector<std::string>& fields);
 
-/// Writes `text` to `path` atomically: a temporary file "<path>.tmp-XXXXXX" in the same
-/// directory, then std::filesystem::rename. On failure nothing is left behind.
-/// @throws CliError (exit 1) naming the file.
+/// Writes `text` to `path` atomically through an OutputFile (output_files.hpp): a temporary
+/// "<path>.tmp-<pid>-XXXXXX" beside the file, then a rename; "-" is stdout; a symbolic link is
+/// written through to its target; a FIFO or device in place. On failure or on SIGINT/SIGTERM
+/// nothing is left behind. @throws CliError (exit 1) naming the destination and errno.
 void write_file_atomically(const std::string& path, const std::string& text);
 
-/// Checks that the directory of --output FILE exists. @throws CliError (exit 2).
+/// Checks that the directory of --output FILE exists ("-" is stdout). @throws CliError (exit 2).
 void check_output_path(const std::string& path, const std::string& option);
 
 /// Writes the result `text` to the context's output file (atomically) or to stdout.
 /// @throws CliError (exit 1).
 void write_output(const Context& context, const std::string& text);
+
+/// Checks that the derived locus table `table` (read from `table_path`, given to `option`) was
+/// derived for the mechanism file of `context`: its mechanism fingerprint must equal that of the
+/// file as loaded (before --actuation). @throws CliError (exit 2) naming both files, both
+/// mechanisms and both fingerprints.
+void check_locus_table_mechanism(const loci::LocusTableFile& table, const std::string& table_path,
+                                 const std::string& option, const Context& context);
 
 /// Status text of the failing leg of an IK solution ("ok" if reachable).
 std::string ik_reason(const geometry::InverseKinematics& ik);

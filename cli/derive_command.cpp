@@ -11,14 +11,15 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/derive.hpp"
+#include "cli/output_files.hpp"
 #include "geometry/mechanism_io.hpp"
+#include "loci/locus_table_file.hpp"
 #include "symbolic/emit_cpp.hpp"
 #include "symbolic/ginac_bridge.hpp"
 #include "symbolic/locus_table.hpp"
@@ -72,22 +73,19 @@ void run(const Options& o) {
   const std::filesystem::path json_path = dir / (stem + ".loci.json");
   if (!o.force && std::filesystem::exists(json_path)) {
     try {
-      std::ifstream in(json_path);
-      const Json old = Json::parse(in);
-      if (old.value("mechanism_fingerprint", "") == print) {
+      if (loci::read_locus_table_file(json_path.string(), loci::ActuationCase::case2)
+              .mechanism_fingerprint == print) {
         std::cout << "pmloci derive: " << json_path.string() << " is up to date (fingerprint "
                   << print << ")\n";
         return;
       }
-    } catch (const std::exception&) {
-      // Unreadable old output: derive again.
+    } catch (const geometry::InputFileError&) {
+      // Unreadable or damaged old output: derive again.
     }
   }
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw usage_error("--out: cannot create directory \"" + o.out + "\": " + ec.message());
-
+  OutputDirectory out_dir(o.out, "--out");
   const DerivedLoci d = derive_loci_files(m, o.mechanism, o.out, "derive");
+  out_dir.commit();
   std::cout << "pmloci derive: " << m.name << ": both cases derived in " << d.seconds
             << " s; wrote " << json_path.string() << " and " << stem << "_type2.{gen.hpp,tex,txt}\n";
 }

@@ -15,6 +15,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/output_files.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/jacobians.hpp"
 #include "geometry/units.hpp"
@@ -166,55 +167,57 @@ Json units_json(const Context& context) {
   return u;
 }
 
-std::string json_output(const Context& context, double length, const std::vector<PoseInput>& poses,
-                        const std::vector<PoseResult>& results) {
-  Json root = json_header("jacobian", context);
-  root["characteristic_length"] = out_length(length, context.units);
-  root["matrix_units"] = units_json(context);
-  Json list = Json::array();
-  for (std::size_t n = 0; n < poses.size(); ++n) {
-    const PoseResult& r = results[n];
-    Json p;
-    p["pose"] = pose_json(poses[n].values);
-    add_reachability(p, r.ik);
-    if (r.ik.reachable) {
-      p["rows"] = r.rows;
-      p["J"] = matrix_json(r.J);
-      p["A"] = matrix_json(r.A);
-      p["B"] = vector_json(r.B);
-      p["det_A"] = r.det_A;
-      p["det_B"] = r.det_B;
-      p["det_J"] = r.det_J;
-      p["dexterity"] = r.dexterity;
-      Json lines = Json::array();
-      for (std::size_t k = 0; k < r.lines.size(); ++k) {
-        lines.push_back({{"joint", k < r.rows.size() ? r.rows[k] : std::string()},
-                         {"direction", vector_json(r.lines[k].direction)},
-                         {"moment", vector_json(r.lines[k].moment)}});
-      }
-      p["lines"] = lines;
-      Json passive = Json::array();
-      for (const PassiveJacobian& j : r.passive) {
-        passive.push_back({{"name", j.name},
-                           {"joint", g::to_string(j.joint)},
-                           {"rows", j.rows},
-                           {"matrix", matrix_json(j.matrix)}});
-      }
-      p["passive"] = passive;
+/// The JSON object of one pose's results.
+Json pose_result_json(const PoseInput& pose, const PoseResult& r) {
+  Json p;
+  p["pose"] = pose_json(pose.values);
+  add_reachability(p, r.ik);
+  if (r.ik.reachable) {
+    p["rows"] = r.rows;
+    p["J"] = matrix_json(r.J);
+    p["A"] = matrix_json(r.A);
+    p["B"] = vector_json(r.B);
+    p["det_A"] = r.det_A;
+    p["det_B"] = r.det_B;
+    p["det_J"] = r.det_J;
+    p["dexterity"] = r.dexterity;
+    Json lines = Json::array();
+    for (std::size_t k = 0; k < r.lines.size(); ++k) {
+      lines.push_back({{"joint", k < r.rows.size() ? r.rows[k] : std::string()},
+                       {"direction", vector_json(r.lines[k].direction)},
+                       {"moment", vector_json(r.lines[k].moment)}});
     }
-    list.push_back(p);
+    p["lines"] = lines;
+    Json passive = Json::array();
+    for (const PassiveJacobian& j : r.passive) {
+      passive.push_back({{"name", j.name},
+                         {"joint", g::to_string(j.joint)},
+                         {"rows", j.rows},
+                         {"matrix", matrix_json(j.matrix)}});
+    }
+    p["passive"] = passive;
   }
-  root["poses"] = list;
-  return root.dump(2) + "\n";
+  return p;
 }
 
-std::string csv_output(const Context& context, const std::vector<PoseInput>& poses,
-                       const std::vector<PoseResult>& results) {
+/// `text` (a dump with indent 2) with every line after the first indented by `spaces`.
+std::string indented(const std::string& text, int spaces) {
+  const std::string pad(static_cast<std::size_t>(spaces), ' ');
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out += pad;
+  }
+  return out;
+}
+
+/// The CSV header line.
+std::string csv_header(const Context& context) {
   const std::vector<g::ActuatedJoint> rows = g::actuated_joints(context.mechanism);
   const std::string len = length_name(context.units);
   const std::string ang = angle_name(context.units);
   const auto bracket = [](const std::string& unit) { return "[" + unit + "]"; };
-
   std::vector<std::string> header = pose_csv_columns(context.units);
   for (const char* c : {"reachable", "failed_leg", "reason"}) header.emplace_back(c);
   header.push_back("det_A" + bracket(det_A_unit(rows, context.units)));
@@ -238,42 +241,74 @@ std::string csv_output(const Context& context, const std::vector<PoseInput>& pos
     header.push_back("B." + joint_label(a.leg, a.joint) +
                      bracket(unit_power(len, direction_length_exponent(a.joint) + 1)));
   }
-  std::string text = csv_line(header);
-
-  const std::size_t n_rows = rows.size();
-  for (std::size_t n = 0; n < poses.size(); ++n) {
-    const PoseResult& r = results[n];
-    std::vector<std::string> row;
-    for (double v : poses[n].values) row.push_back(csv_number(v));
-    for (const std::string& field : reachability_csv(r.ik)) row.push_back(field);
-    const std::size_t value_count = 4 + 13 * n_rows;
-    if (!r.ik.reachable) {
-      row.insert(row.end(), value_count, "");
-    } else {
-      for (double v : {r.det_A, r.det_B, r.det_J, r.dexterity}) row.push_back(csv_number(v));
-      for (const g::JacobianMatrix* m : {&r.J, &r.A}) {
-        for (Eigen::Index i = 0; i < m->rows(); ++i) {
-          for (Eigen::Index j = 0; j < 6; ++j) row.push_back(csv_number((*m)(i, j)));
-        }
-      }
-      for (Eigen::Index i = 0; i < r.B.size(); ++i) row.push_back(csv_number(r.B[i]));
-    }
-    text += csv_line(row);
-  }
-  return text;
+  return csv_line(header);
 }
 
+/// The CSV line of one pose's results.
+std::string csv_row(const PoseInput& pose, const PoseResult& r, std::size_t n_rows) {
+  std::vector<std::string> row;
+  for (double v : pose.values) row.push_back(csv_number(v));
+  for (const std::string& field : reachability_csv(r.ik)) row.push_back(field);
+  const std::size_t value_count = 4 + 13 * n_rows;
+  if (!r.ik.reachable) {
+    row.insert(row.end(), value_count, "");
+  } else {
+    for (double v : {r.det_A, r.det_B, r.det_J, r.dexterity}) row.push_back(csv_number(v));
+    for (const g::JacobianMatrix* m : {&r.J, &r.A}) {
+      for (Eigen::Index i = 0; i < m->rows(); ++i) {
+        for (Eigen::Index j = 0; j < 6; ++j) row.push_back(csv_number((*m)(i, j)));
+      }
+    }
+    for (Eigen::Index i = 0; i < r.B.size(); ++i) row.push_back(csv_number(r.B[i]));
+  }
+  return csv_line(row);
+}
+
+/// Computes and writes the results pose by pose: the memory does not depend on the number of
+/// poses. A --poses file is checked completely first (a pass that stores nothing), so that bad
+/// input never leaves a partial output, not even on stdout. The JSON text is that of one
+/// document {header..., "poses": [...]} dumped with indent 2.
 void run_jacobian(const JacobianOptions& options) {
   const Context context = make_context(options.mechanism, options.common);
   const double length = characteristic_length(options.characteristic_length, context);
-  const std::vector<PoseInput> poses =
-      poses_from_options(options.pose, options.poses_file, context);
-  std::vector<PoseResult> results;
-  results.reserve(poses.size());
-  for (const PoseInput& p : poses) results.push_back(compute(context, p, length));
-  write_output(context, context.format == OutputFormat::csv
-                            ? csv_output(context, poses, results)
-                            : json_output(context, length, poses, results));
+  const bool csv = context.format == OutputFormat::csv;
+  const std::size_t n_rows = g::actuated_joints(context.mechanism).size();
+  std::vector<PoseInput> single;
+  if (options.poses_file.empty()) {
+    single = poses_from_options(options.pose, options.poses_file, context);
+  } else {
+    if (!options.pose.empty()) poses_from_options(options.pose, options.poses_file, context);
+    for_each_pose_csv(options.poses_file, context.units, context.euler, [](const PoseInput&) {});
+  }
+  OutputFile out(context.output.empty() ? "-" : context.output, "--output");
+  if (csv) {
+    out.write(csv_header(context));
+  } else {
+    Json root = json_header("jacobian", context);
+    root["characteristic_length"] = out_length(length, context.units);
+    root["matrix_units"] = units_json(context);
+    std::string head = root.dump(2);
+    head.erase(head.size() - 2);  // "\n}"
+    out.write(head + ",\n  \"poses\": [");
+  }
+  bool first = true;
+  const auto emit = [&](const PoseInput& pose) {
+    const PoseResult r = compute(context, pose, length);
+    if (csv) {
+      out.write(csv_row(pose, r, n_rows));
+    } else {
+      out.write(std::string(first ? "\n    " : ",\n    ") +
+                indented(pose_result_json(pose, r).dump(2), 4));
+    }
+    first = false;
+  };
+  if (options.poses_file.empty()) {
+    for (const PoseInput& p : single) emit(p);
+  } else {
+    for_each_pose_csv(options.poses_file, context.units, context.euler, emit);
+  }
+  if (!csv) out.write("\n  ]\n}\n");
+  out.commit();
 }
 
 }  // namespace

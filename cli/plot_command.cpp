@@ -22,6 +22,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/output_files.hpp"
 #include "cli/report.hpp"
 #include "cli/type2_figures.hpp"
 #include "geometry/orientation.hpp"
@@ -96,6 +97,8 @@ void run_sections(const PlotOptions& o, const Context& context) {
                             std::filesystem::temp_directory_path().string());
     }
     const std::filesystem::path scratch = buffer.data();
+    // Removed on SIGINT/SIGTERM too (output_files.hpp).
+    const CleanupGuard scratch_guard(scratch.string(), CleanupGuard::Kind::directory);
     try {
       loci = load_or_derive_loci(context.mechanism, context.mechanism_path, scratch.string(),
                                  "plot", false);

@@ -13,6 +13,7 @@
 #include "cli/common.hpp"
 #include "loci/shell_workspace.hpp"
 #include "loci/singularity_free_region.hpp"
+#include "loci/locus_table_file.hpp"
 #include "loci/type2_locus.hpp"
 #include "loci/type2_sections.hpp"
 
@@ -93,11 +94,14 @@ void run(const SectionsOptions& o) {
   // The locus: the family kernels or a derived table.
   loci::Type2Locus locus;
   if (!o.loci.empty()) {
+    loci::LocusTableFile table;
     try {
-      locus = loci::Type2Locus::from_table(loci::load_locus_table(o.loci, c));
-    } catch (const std::invalid_argument& e) {
+      table = loci::read_locus_table_file(o.loci, c);
+    } catch (const geometry::InputFileError& e) {
       throw usage_error(std::string("--loci: ") + e.what());
     }
+    check_locus_table_mechanism(table, o.loci, "--loci", context);
+    locus = loci::Type2Locus::from_table(table.table);
   } else if (!m.family) {
     throw usage_error("--loci: mechanism \"" + m.name +
                       "\" is not of the equilateral family; derive its loci with `pmloci derive " +

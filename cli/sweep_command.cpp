@@ -65,7 +65,9 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
   loci::SweepSpec spec;
   spec.base = context.mechanism;
   if (!spec.base.family && spec.base.legs.size() != 3) {
-    throw usage_error("the mechanism must have 3 legs (the equilateral family is built from its first leg)");
+    throw usage_error(context.mechanism_path + ": /legs: the sweep needs a mechanism of 3 legs "
+                      "(the equilateral family is built from its first leg); got " +
+                      std::to_string(spec.base.legs.size()) + " legs");
   }
   for (double a : parse_axis(o.alpha1, "--alpha1", ang)) spec.alpha1.push_back(in_angle(a, u));
   const std::string a2 = o.alpha2.empty() ? "" : o.alpha2;

@@ -19,6 +19,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/output_files.hpp"
 #include "cli/type2_figures.hpp"
 #include "geometry/exact/exact_shell_section.hpp"
 #include "geometry/orientation.hpp"
@@ -106,12 +107,6 @@ Json counts_json(const std::array<int, loci::kConstraintKinds + 1>& counts) {
   return j;
 }
 
-void make_out_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw runtime_failure("--out: cannot create directory \"" + dir + "\": " + ec.message());
-}
-
 void run_constant_orientation(const WorkspaceOptions& o, const Context& context) {
   const geometry::Units& u = context.units;
   const std::string len = length_name(u), ang = angle_name(u);
@@ -159,7 +154,7 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
     }
   }
   const loci::ConstantOrientationWorkspace w = loci::constant_orientation_workspace(context.mechanism, Q, set, ro);
-  make_out_dir(o.out);
+  OutputDirectory out_dir(o.out, "--out");
   std::string csv = csv_line({"i", "j", "polar[" + ang + "]", "azimuth[" + ang + "]", "x[" + len + "]",
                               "y[" + len + "]", "z[" + len + "]", "radius[" + len + "]", "active",
                               "intervals"});
@@ -208,6 +203,7 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
     if (c > 0) std::cout << ", " << loci::to_string(static_cast<loci::ConstraintKind>(k)) << " " << c;
   }
   std::cout << "; wrote " << json_path << ", " << csv_path << "\n";
+  out_dir.commit();
 }
 
 void run_coupled(const WorkspaceOptions& o, const Context& context) {
@@ -239,7 +235,7 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
     co.constraints.set(loci::ConstraintKind::det_j_sign, false);
   }
   const loci::CoupledWorkspace w = loci::coupled_workspace(context.mechanism, x, y, psi, co);
-  make_out_dir(o.out);
+  OutputDirectory out_dir(o.out, "--out");
   std::string csv = csv_line({"plane", "line", "z[" + len + "]", "phi[" + ang + "]", "theta[" + ang + "]",
                               "X[" + ang + "]", "Y[" + ang + "]", "active"});
   for (std::size_t i = 0; i < w.sections.size(); ++i) {
@@ -280,6 +276,7 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
   std::cout << "pmloci workspace --coupled: V2 = " << w.volume << " m rad^2, z in [" << w.z_min
             << ", " << w.z_max << "] m, max theta " << w.max_theta * 180 / M_PI << " deg; wrote "
             << json_path << ", " << csv_path << "\n";
+  out_dir.commit();
 }
 
 /// Volume tolerance of --shells [m^3] (target of the Gauss-Kronrod error estimate).
@@ -318,7 +315,7 @@ void run_shells(const WorkspaceOptions& o, const Context& context) {
   if (!o.z_given && v.z_max > v.z_min) {  // default: 5 heights evenly inside the z range
     for (int k = 1; k <= 5; ++k) z.push_back(v.z_min + (v.z_max - v.z_min) * k / 6.0);
   }
-  make_out_dir(o.out);
+  OutputDirectory out_dir(o.out, "--out");
   const double f = out_length(1.0, u);
   Json sections = Json::array();
   for (double zk : z) {
@@ -372,12 +369,14 @@ void run_shells(const WorkspaceOptions& o, const Context& context) {
                  {"z_min", out_length(v.z_min, u)},
                  {"z_max", out_length(v.z_max, u)},
                  {"pieces", v.pieces},
-                 {"sections", v.sections}};
+                 {"sections", v.sections},
+                 {"converged", v.converged}};
   const std::string json_path = (std::filesystem::path(o.out) / "shell_sections.json").string();
   write_file_atomically(json_path, j.dump(2) + "\n");
   std::cout << "pmloci workspace --shells: volume " << v.volume << " m^3 (error bound "
             << v.error_bound << " m^3, z in [" << v.z_min << ", " << v.z_max << "] m), "
             << z.size() << " exact sections; wrote " << json_path << "\n";
+  out_dir.commit();
 }
 
 void run(const WorkspaceOptions& o) {

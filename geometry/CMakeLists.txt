@@ -3,6 +3,7 @@ add_library(pmloci_geometry STATIC
   orientation.cpp
   mechanism.cpp
   mechanism_io.cpp
+  json_reader.cpp
   inverse_kinematics.cpp
   jacobians.cpp
   forward_kinematics.cpp

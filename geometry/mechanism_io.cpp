@@ -1,5 +1,6 @@
 #include "geometry/mechanism_io.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -21,6 +22,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "geometry/json_reader.hpp"
 #include "geometry/tolerances.hpp"
 
 namespace pmloci::geometry {
@@ -31,57 +33,29 @@ using json = nlohmann::json;
 
 constexpr const char* kFormatName = "pmloci-mechanism/1";
 constexpr const char* kJointNames = "theta1, theta2, theta3, delta_theta3";
-/// Longest excerpt of a file's value quoted in a message [characters].
-constexpr std::size_t kQuoteLimit = 60;
 /// Deepest nesting of arrays and objects accepted; a valid file needs 4 levels.
 constexpr std::size_t kMaxNesting = 32;
 
-std::string error_text(const std::string& file, const std::string& path,
-                       const std::string& message) {
-  return path.empty() ? file + ": " + message : file + ": " + path + ": " + message;
+/// Optional top-level blocks of a mechanism file that other modules read from the same file
+/// (this loader accepts them as they are; their own readers check them). Add a module's key
+/// here, e.g. `constexpr std::array<const char*, 1> kOptionalBlocks{"dynamics"};`.
+constexpr std::array<const char*, 0> kOptionalBlocks{};
+
+JsonLimits mechanism_limits() {
+  JsonLimits limits;
+  limits.max_bytes = kMaxMechanismFileBytes;
+  limits.max_depth = kMaxNesting;
+  limits.format = kFormatName;
+  limits.needed_depth = 4;
+  return limits;
 }
 
-// ---- JSON Pointers (RFC 6901) ------------------------------------------------------------------
+using geometry::describe_json;
 
-std::string escape_token(const std::string& token) {
-  std::string out;
-  out.reserve(token.size());
-  for (const char c : token) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+std::string child(const std::string& path, const std::string& key) { return json_child(path, key); }
+std::string child(const std::string& path, std::size_t index) { return json_child(path, index); }
 
-std::string child(const std::string& path, const std::string& key) {
-  return path + "/" + escape_token(key);
-}
-
-std::string child(const std::string& path, std::size_t index) {
-  return path + "/" + std::to_string(index);
-}
-
-// ---- Describing values in messages -----------------------------------------------------------
-
-std::string shorten(std::string text) {
-  if (text.size() > kQuoteLimit) {
-    text.resize(kQuoteLimit - 3);
-    text += "...";
-  }
-  return text;
-}
-
-/// Compact ASCII JSON text of a scalar (never called on containers of unbounded depth).
-std::string dump_scalar(const json& v) {
-  return v.dump(-1, ' ', true, json::error_handler_t::replace);
-}
-
-std::string quote(const std::string& text) { return shorten(dump_scalar(json(text))); }
+std::string quote(const std::string& text) { return json_quote(text); }
 
 std::string format_number(double x) {
   std::ostringstream out;
@@ -89,42 +63,9 @@ std::string format_number(double x) {
   return out.str();
 }
 
-/// A short description of a value for "got ..." (bounded in length, no deep recursion).
-std::string describe(const json& v) {
-  switch (v.type()) {
-    case json::value_t::array: {
-      bool flat = v.size() <= 6;
-      for (const json& e : v) flat = flat && e.is_primitive();
-      if (flat) {
-        return shorten(dump_scalar(v)) + " (an array of " + std::to_string(v.size()) +
-               (v.size() == 1 ? " element)" : " elements)");
-      }
-      return "an array of " + std::to_string(v.size()) + (v.size() == 1 ? " element" : " elements");
-    }
-    case json::value_t::object:
-      return v.empty() ? "{} (an empty object)"
-                       : "an object with " + std::to_string(v.size()) +
-                             (v.size() == 1 ? " key" : " keys");
-    case json::value_t::string:
-      return shorten(dump_scalar(v)) + " (a string)";
-    case json::value_t::boolean:
-      return dump_scalar(v) + " (a boolean)";
-    case json::value_t::null:
-      return "null";
-    case json::value_t::number_float:
-      if (!std::isfinite(v.get<double>())) return "a non-finite number";
-      return dump_scalar(v);
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-      return dump_scalar(v);
-    case json::value_t::binary:
-    case json::value_t::discarded:
-      break;
-  }
-  return std::string("a value of type ") + v.type_name();
-}
+std::string describe(const json& v) { return describe_json(v); }
 
-std::string join(std::initializer_list<const char*> names) {
+std::string join(const std::vector<const char*>& names) {
   std::string out;
   for (const char* name : names) {
     if (!out.empty()) out += ", ";
@@ -177,86 +118,6 @@ bool all_collinear(const std::vector<Eigen::Vector3d>& points) {
   return true;
 }
 
-// ---- Path tracking during parsing ---------------------------------------------------------------
-
-/// Follows the parser's events to know the JSON Pointer of the value being read, so that
-/// duplicate keys and numbers out of the range of a double are reported with their path.
-class PathTracker {
- public:
-  explicit PathTracker(const std::string& origin) : origin_(origin) {}
-
-  bool on_event(json::parse_event_t event, const json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        if (frames_.size() >= kMaxNesting) {
-          throw MechanismFileError(origin_, pending_path(),
-                                   "arrays and objects are nested more than " +
-                                       std::to_string(kMaxNesting) +
-                                       " levels deep; a mechanism file needs 4");
-        }
-        enter_child();
-        frames_.push_back(Frame{event == json::parse_event_t::object_start, {}, 0, {}});
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!frames_.empty()) frames_.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        if (frames_.empty() || !frames_.back().object || !parsed.is_string()) break;
-        Frame& top = frames_.back();
-        std::string key = parsed.get<std::string>();
-        if (!top.keys.insert(key).second) {
-          throw MechanismFileError(origin_, parent_path() + "/" + escape_token(key),
-                                   "duplicate key " + quote(key) +
-                                       "; each key may appear only once in an object");
-        }
-        top.key = std::move(key);
-        break;
-      }
-      case json::parse_event_t::value:
-        enter_child();
-        break;
-    }
-    return true;
-  }
-
-  /// Path of the value the parser is about to read.
-  std::string pending_path() const {
-    std::string path = parent_path();
-    if (!frames_.empty()) {
-      const Frame& top = frames_.back();
-      path += "/" + (top.object ? escape_token(top.key) : std::to_string(top.next));
-    }
-    return path;
-  }
-
- private:
-  struct Frame {
-    bool object = false;
-    std::string key;        // current key (objects)
-    std::size_t next = 0;   // number of elements started so far (arrays)
-    std::set<std::string> keys;
-  };
-
-  void enter_child() {
-    if (!frames_.empty() && !frames_.back().object) ++frames_.back().next;
-  }
-
-  /// Path of the innermost open container.
-  std::string parent_path() const {
-    std::string path;
-    for (std::size_t k = 0; k + 1 < frames_.size(); ++k) {
-      const Frame& f = frames_[k];
-      path += "/" + (f.object ? escape_token(f.key) : std::to_string(f.next - 1));
-    }
-    return path;
-  }
-
-  std::string origin_;
-  std::vector<Frame> frames_;
-};
-
 // ---- Reading values -----------------------------------------------------------------------------
 
 class Reader {
@@ -282,6 +143,10 @@ class Reader {
 
   void check_keys(const json& object, const std::string& path,
                   std::initializer_list<const char*> allowed) const {
+    check_keys(object, path, std::vector<const char*>(allowed));
+  }
+  void check_keys(const json& object, const std::string& path,
+                  const std::vector<const char*>& allowed) const {
     for (auto it = object.begin(); it != object.end(); ++it) {
       bool known = false;
       for (const char* name : allowed) known = known || it.key() == name;
@@ -322,7 +187,20 @@ class Reader {
     const std::string form = "a number > 0 " + length_note();
     const double x = number(v, path, form);
     if (!(x > 0.0)) fail(path, "must be " + form + "; got " + describe(v));
-    return x * metres_per(units_.length);
+    return converted_positive(x, metres_per(units_.length), v, path, form, "m");
+  }
+
+  /// x (> 0, as written in the file at `path`) times `factor` into the internal unit `unit`;
+  /// fails if the product is no longer a finite number > 0 (e.g. 5e-324 mm is 0 m).
+  double converted_positive(double x, double factor, const json& v, const std::string& path,
+                            const std::string& form, const std::string& unit) const {
+    const double converted = x * factor;
+    if (!(converted > 0.0 && std::isfinite(converted))) {
+      fail(path, "must be " + form + "; got " + describe(v) +
+                     ", which is not a representable number > 0 after conversion to " + unit +
+                     " (" + format_number(converted) + " " + unit + ")");
+    }
+    return converted;
   }
 
   double need_length(const json& object, const std::string& path, const char* key) const {
@@ -472,7 +350,8 @@ Leg read_leg(const Reader& r, const json& v, const std::string& path, bool gener
     if (!(beta > 0.0 && beta <= limit)) {
       r.fail(at, "must be " + form + "; got " + format_number(beta));
     }
-    leg.cone_half_angle = beta * radians_per(units.angle);
+    leg.cone_half_angle =
+        r.converted_positive(beta, radians_per(units.angle), v["cone_half_angle"], at, form, "rad");
   }
 
   const std::string margins_path = child(path, "stroke_margins");
@@ -518,9 +397,11 @@ Mechanism read_document(const json& doc, const std::string& origin) {
   if (!format.is_string() || format.get<std::string>() != kFormatName) {
     r.fail("/format", "must be " + format_form + "; got " + describe(format));
   }
-  r.check_keys(doc, "",
-               {"format", "name", "source", "notes", "units", "link_diameter",
-                "characteristic_length", "legs", "equilateral"});
+  std::vector<const char*> top_level = {"format", "name", "source", "notes", "units",
+                                        "link_diameter", "characteristic_length", "legs",
+                                        "equilateral"};
+  top_level.insert(top_level.end(), kOptionalBlocks.begin(), kOptionalBlocks.end());
+  r.check_keys(doc, "", top_level);
 
   Mechanism m;
   m.name = r.string_value(r.need(doc, "", "name", "a string (the mechanism's name)"), "/name",
@@ -641,86 +522,34 @@ Mechanism read_document(const json& doc, const std::string& origin) {
   try {
     validate(m);
   } catch (const std::invalid_argument& e) {
-    r.fail("", e.what());
+    // Every check of validate() is made above with its JSON path; this is a safety net that
+    // must not show the library function's name.
+    std::string what = e.what();
+    const std::string prefix = "validate(): ";
+    if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+    r.fail("", "is not a valid mechanism: " + what);
   }
   return m;
 }
 
 }  // namespace
 
-MechanismFileError::MechanismFileError(const std::string& file, const std::string& path,
-                                       const std::string& message)
-    : std::runtime_error(error_text(file, path, message)), file_(file), path_(path) {}
-
 Mechanism parse_mechanism(const std::string& text, const std::string& origin) {
-  if (text.size() > kMaxMechanismFileBytes) {
-    throw MechanismFileError(origin, "",
-                             "is " + std::to_string(text.size()) +
-                                 " bytes, larger than the limit of " +
-                                 std::to_string(kMaxMechanismFileBytes) + " bytes");
-  }
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw MechanismFileError(origin, "",
-                             "is empty; expected a JSON object (format " +
-                                 std::string(kFormatName) + ")");
-  }
-  PathTracker tracker(origin);
-  json doc;
   try {
-    doc = json::parse(text, [&tracker](int /*depth*/, json::parse_event_t event, json& parsed) {
-      return tracker.on_event(event, parsed);
-    });
-  } catch (const json::out_of_range& e) {
-    // nlohmann reports numbers beyond the range of a double (e.g. 1e400) this way.
-    std::string what = e.what();
-    const std::string marker = "parsing '";
-    const std::size_t at = what.find(marker);
-    std::string token;
-    if (at != std::string::npos) {
-      token = what.substr(at + marker.size());
-      if (!token.empty() && token.back() == '\'') token.pop_back();
-    }
-    throw MechanismFileError(origin, tracker.pending_path(),
-                             "must be a finite number; got " +
-                                 (token.empty() ? std::string("a number") : shorten(token)) +
-                                 ", which is out of the range of a double");
-  } catch (const json::exception& e) {
-    std::string what = e.what();
-    const std::size_t bracket = what.find("] ");
-    if (what.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos) {
-      what = what.substr(bracket + 2);
-    }
-    throw MechanismFileError(origin, "", "is not valid JSON: " + what);
+    return read_document(parse_json_strict(text, origin, mechanism_limits()), origin);
+  } catch (const InputFileError& e) {
+    if (dynamic_cast<const MechanismFileError*>(&e) != nullptr) throw;
+    throw MechanismFileError(e.file(), e.json_path(), e.problem());
   }
-  return read_document(doc, origin);
 }
 
 Mechanism load_mechanism(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) {
-    throw MechanismFileError(path, "", "no such file; expected a mechanism file (JSON)");
+  try {
+    return read_document(read_json_file(path, mechanism_limits()), path);
+  } catch (const InputFileError& e) {
+    if (dynamic_cast<const MechanismFileError*>(&e) != nullptr) throw;
+    throw MechanismFileError(e.file(), e.json_path(), e.problem());
   }
-  if (ec) throw MechanismFileError(path, "", "cannot be accessed: " + ec.message());
-  if (!fs::is_regular_file(status)) {
-    throw MechanismFileError(path, "", "is not a regular file; expected a mechanism file (JSON)");
-  }
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw MechanismFileError(path, "", "cannot be accessed: " + ec.message());
-  if (size > kMaxMechanismFileBytes) {
-    throw MechanismFileError(path, "",
-                             "is " + std::to_string(size) + " bytes, larger than the limit of " +
-                                 std::to_string(kMaxMechanismFileBytes) + " bytes");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MechanismFileError(path, "", "cannot be opened for reading");
-  // Read at most one byte beyond the limit, in case the file grew since its size was taken.
-  std::string text(kMaxMechanismFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) throw MechanismFileError(path, "", "could not be read");
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  return parse_mechanism(text, path);
 }
 
 std::string mechanism_to_json(const Mechanism& m, const Units& units) {

@@ -8,21 +8,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/input_file_error.hpp"
 #include "geometry/mechanism.hpp"
 
 namespace pmloci::geometry {
 
-/// Error in a mechanism file. what() reads "<file>: <json path>: <problem>; expected <form>".
-class MechanismFileError : public std::runtime_error {
+/// Error in a mechanism file. what() reads "<file>: <json path>: <problem>; expected <form>";
+/// json_path() is the JSON Pointer of the offending value, e.g. "/legs/2/l5" ("" for the whole
+/// document).
+class MechanismFileError : public InputFileError {
  public:
-  MechanismFileError(const std::string& file, const std::string& path, const std::string& message);
-  const std::string& file() const { return file_; }
-  /// JSON path of the offending value, e.g. "/legs/2/l5" ("" for the whole document).
-  const std::string& json_path() const { return path_; }
-
- private:
-  std::string file_;
-  std::string path_;
+  using InputFileError::InputFileError;
 };
 
 /// Maximum size of a mechanism file [bytes]; larger files are rejected before parsing.

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include "geometry/check.hpp"
 #include "geometry/jacobians.hpp"
+#include "loci/parallel.hpp"
 
 namespace pmloci::loci {
 
@@ -26,26 +26,21 @@ DexterityMap dexterity_map(const geometry::Mechanism& m, const Eigen::Matrix3d& 
   }
   map.values.resize(n, n);
   const double L = m.characteristic_length;
-  auto rows = [&](int first, int step) {
+  const auto row = [&](std::size_t i) {
     Eigen::Matrix<double, 6, 6> J;
     double det = 0.0;
-    for (int i = first; i < n; i += step) {
-      for (int j = 0; j < n; ++j) {
-        const geometry::Pose pose{Eigen::Vector3d(map.x[static_cast<std::size_t>(i)],
-                                                  map.y[static_cast<std::size_t>(j)], z),
-                                  Q};
-        const bool ok = geometry::solve_ik(m, pose).reachable && geometry::jacobian6(m, pose, J, det);
-        map.values(i, j) = ok ? geometry::dexterity(J, L) : std::numeric_limits<double>::quiet_NaN();
-      }
+    for (int j = 0; j < n; ++j) {
+      const geometry::Pose pose{Eigen::Vector3d(map.x[i], map.y[static_cast<std::size_t>(j)], z),
+                                Q};
+      const bool ok = geometry::solve_ik(m, pose).reachable && geometry::jacobian6(m, pose, J, det);
+      map.values(static_cast<Eigen::Index>(i), j) =
+          ok ? geometry::dexterity(J, L) : std::numeric_limits<double>::quiet_NaN();
     }
   };
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int workers = static_cast<int>(std::min<unsigned>(threads == 0 ? hw : threads,
-                                                          static_cast<unsigned>(n)));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(rows, w, workers);
-  rows(0, workers);
-  for (std::thread& t : pool) t.join();
+  // Each row writes only its own slots: the map does not depend on the threads that ran.
+  ParallelOptions options;
+  options.threads = threads;
+  parallel_for(0, static_cast<std::size_t>(n), row, options);
   double sum = 0.0;
   map.min = std::numeric_limits<double>::infinity();
   map.max = -map.min;

@@ -55,7 +55,17 @@ ParallelOutcome parallel_for(std::size_t first, std::size_t last,
     }
   };
   std::vector<std::thread> pool;
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
+  pool.reserve(workers);
+  for (std::size_t w = 1; w < workers; ++w) {
+    try {
+      std::thread t = options.start_thread ? options.start_thread(work) : std::thread(work);
+      if (!t.joinable()) break;
+      pool.push_back(std::move(t));
+    } catch (...) {
+      break;  // no more threads: the ones started and this one do the work
+    }
+  }
+  outcome.threads = pool.size() + 1;
   work();
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);

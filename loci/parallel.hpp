@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <thread>
 
 namespace pmloci::loci {
 
@@ -21,12 +22,18 @@ struct ParallelOptions {
   /// When non-null and set to true, the workers stop taking new indices; indices already started
   /// are finished. May be set from another thread or from a signal handler.
   const std::atomic<bool>* cancel = nullptr;
+  /// Starts one worker thread running its argument; empty: std::thread. When starting a worker
+  /// fails (it throws, e.g. std::system_error from a pids limit, `ulimit -u` or an address-space
+  /// limit), the loop runs on the workers already started and the calling thread, which always
+  /// takes part: fewer threads, same result. Tests inject failures here.
+  std::function<std::thread(std::function<void()>)> start_thread;
 };
 
 /// Outcome of parallel_for().
 struct ParallelOutcome {
   std::size_t completed = 0;  ///< number of indices whose body returned
   bool cancelled = false;     ///< true if the cancellation flag stopped the loop early
+  std::size_t threads = 0;    ///< threads that ran the loop (the caller's included)
 };
 
 /// Calls body(i) for every i in [first, last), on options.threads threads taking indices one at

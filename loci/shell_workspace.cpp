@@ -165,10 +165,11 @@ ShellVolume shell_volume(const std::vector<LegShell>& shells, double tolerance, 
         bound = 0.0;
         return shell_section(shells, z).area;
       },
-      breaks, tolerance, 1e-9);
+      breaks, tolerance, 1e-12);
   v.volume = q.value;
   v.error_estimate = q.estimate;
   v.sections = q.evaluations;
+  v.converged = q.converged;
   return v;
 }
 

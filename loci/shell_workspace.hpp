@@ -60,10 +60,14 @@ struct ShellVolume {
   double error_estimate = 0.0;  ///< sum of |G7 - K15| over the accepted intervals [m^3]
   int sections = 0;             ///< number of section areas evaluated
   double z_min = 0.0, z_max = 0.0;
+  /// false: the evaluation budget (geometry/detail/section_integration.hpp) ran out before the
+  /// tolerance was met; volume and error_estimate are then the stated, unconverged result.
+  bool converged = true;
 };
 
 /// Integrates the section area over z. @param tolerance absolute target on the error estimate
-/// [m^3], > 0. @param z_floor lower bound on z (e.g. 0 for the constraint z > 0 of (3.8)); use
+/// [m^3], > 0; intervals whose estimate is at the rounding noise of the area (relative 1e-13)
+/// are accepted whatever the tolerance, so that the work is bounded for regions of any size. @param z_floor lower bound on z (e.g. 0 for the constraint z > 0 of (3.8)); use
 /// -infinity for none.
 ShellVolume shell_volume(const std::vector<LegShell>& shells, double tolerance, double z_floor);
 

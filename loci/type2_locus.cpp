@@ -224,42 +224,7 @@ Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q) {
   return classify_conic(E);
 }
 
-LocusTable load_locus_table(const std::string& path, ActuationCase c) {
-  std::ifstream in(path);
-  PMLOCI_CHECK_ARG(in.good(), path << ": cannot open; expected a pmloci derive output (.loci.json)");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    PMLOCI_CHECK_ARG(false, path << ": not JSON (" << e.what() << ")");
-  }
-  const std::string key = c == ActuationCase::case1 ? "case1" : "case2";
-  PMLOCI_CHECK_ARG(j.is_object() && j.contains(key) && j[key].contains("terms") &&
-                       j[key]["terms"].is_array(),
-                   path << ": /" << key << "/terms: expected an array of terms");
-  LocusTable t;
-  t.actuation = c;
-  std::size_t k = 0;
-  for (const auto& term : j[key]["terms"]) {
-    LocusTable::Term x{};
-    try {
-      x.exponents = term.at("exponents").get<std::array<int, 9>>();
-      x.rational = term.at("rational").get<std::string>();
-      x.value = term.at("value").get<double>();
-    } catch (const nlohmann::json::exception&) {
-      PMLOCI_CHECK_ARG(false, path << ": /" << key << "/terms/" << k
-                                   << ": expected {\"exponents\": [9 integers], \"rational\": "
-                                      "\"p/q\", \"value\": number}");
-    }
-    for (int e : x.exponents) {
-      PMLOCI_CHECK_ARG(e >= 0 && e < 32, path << ": /" << key << "/terms/" << k
-                                              << "/exponents: expected integers in [0, 31]");
-    }
-    t.terms.push_back(x);
-    ++k;
-  }
-  return t;
-}
+// load_locus_table() is defined in locus_table_file.cpp (the strict reading layer).
 
 double condition_5a_joint_space(const geometry::Mechanism& m,
                                 const geometry::InverseKinematics& ik) {

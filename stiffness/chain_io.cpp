@@ -8,12 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace pmloci::stiffness {
+#include "geometry/json_reader.hpp"
 
-StiffnessFileError::StiffnessFileError(const std::string& file, const std::string& path,
-                                       const std::string& message)
-    : std::invalid_argument(file + ": " + (path.empty() ? std::string("/") : path) + ": " + message),
-      path_(path) {}
+namespace pmloci::stiffness {
 
 namespace {
 
@@ -57,7 +54,20 @@ class Reader {
   double positive(const Json& obj, const std::string& path, const std::string& key,
                   const std::string& expected) const {
     const double v = number(obj, path, key, expected);
-    if (!(v > 0.0)) fail(path + "/" + key, "must be > 0, got " + std::to_string(v), expected);
+    if (!(v > 0.0)) fail(path + "/" + key, "must be > 0, got " + geometry::describe_json(at(obj, path, key, expected)), expected);
+    return v;
+  }
+  /// A number > 0 at obj[key] times `factor` (file unit -> SI); fails if the product is not a
+  /// finite number > 0 (e.g. 5e-324 mm is 0 m), quoting the value as written.
+  double positive(const Json& obj, const std::string& path, const std::string& key,
+                  const std::string& expected, double factor) const {
+    const double v = positive(obj, path, key, expected) * factor;
+    if (!(v > 0.0 && std::isfinite(v))) {
+      fail(path + "/" + key,
+           "got " + geometry::describe_json(obj.at(key)) +
+               ", which is not a representable number > 0 after conversion to SI units",
+           expected);
+    }
     return v;
   }
   std::string text(const Json& obj, const std::string& path, const std::string& key,
@@ -141,13 +151,13 @@ class Reader {
       std::set<std::string> allowed{"E", "G", "outer", "inner"};
       if (L) allowed.insert("L");
       keys(t, p, allowed);
-      const double E = positive(t, p, "E", "Young's modulus > 0 in N/length^2") * stress;
-      const double G = positive(t, p, "G", "shear modulus > 0 in N/length^2") * stress;
-      const double outer = positive(t, p, "outer", "outer diameter > 0 in the length unit") * length_;
+      const double E = positive(t, p, "E", "Young's modulus > 0 in N/length^2", stress);
+      const double G = positive(t, p, "G", "shear modulus > 0 in N/length^2", stress);
+      const double outer = positive(t, p, "outer", "outer diameter > 0 in the length unit", length_);
       const double inner = number(t, p, "inner", "inner diameter >= 0 (0: solid)") * length_;
       if (!(inner >= 0.0 && inner < outer)) fail(p + "/inner", "must be in [0, outer)", "0 <= inner < outer");
       s = tube_section(E, G, outer, inner);
-      if (L) *L = positive(t, p, "L", "length > 0 in the length unit") * length_;
+      if (L) *L = positive(t, p, "L", "length > 0 in the length unit", length_);
     } else {
       const Json& b = holder.at("beam");
       const std::string p = path + "/beam";
@@ -155,13 +165,13 @@ class Reader {
       if (L) allowed.insert("L");
       keys(b, p, allowed);
       const double l2 = length_ * length_;
-      s.E = positive(b, p, "E", "Young's modulus > 0 in N/length^2") * stress;
-      s.G = positive(b, p, "G", "shear modulus > 0 in N/length^2") * stress;
-      s.A = positive(b, p, "A", "area > 0 in length^2") * l2;
-      s.Iy = positive(b, p, "Iy", "second moment > 0 in length^4") * l2 * l2;
-      s.Iz = positive(b, p, "Iz", "second moment > 0 in length^4") * l2 * l2;
-      s.J = positive(b, p, "J", "torsion constant > 0 in length^4") * l2 * l2;
-      if (L) *L = positive(b, p, "L", "length > 0 in the length unit") * length_;
+      s.E = positive(b, p, "E", "Young's modulus > 0 in N/length^2", stress);
+      s.G = positive(b, p, "G", "shear modulus > 0 in N/length^2", stress);
+      s.A = positive(b, p, "A", "area > 0 in length^2", l2);
+      s.Iy = positive(b, p, "Iy", "second moment > 0 in length^4", l2 * l2);
+      s.Iz = positive(b, p, "Iz", "second moment > 0 in length^4", l2 * l2);
+      s.J = positive(b, p, "J", "torsion constant > 0 in length^4", l2 * l2);
+      if (L) *L = positive(b, p, "L", "length > 0 in the length unit", length_);
     }
     if (holder.contains("scale")) {
       const double k = positive(holder, path, "scale", "a factor > 0 on A, Iy, Iz, J");
@@ -193,17 +203,24 @@ class Reader {
   double length_ = 1e-3, angle_ = M_PI / 180.0;
 };
 
-Json parse_file(const std::string& path, Json* out) {
-  std::ifstream in(path);
-  if (!in) throw StiffnessFileError(path, "", "cannot open the file; expected a readable JSON file");
-  std::ostringstream s;
-  s << in.rdbuf();
+/// Limits of every stiffness file format (a five-bar model needs 3 levels, a leg file 6).
+geometry::JsonLimits limits(const std::string& format) {
+  geometry::JsonLimits l;
+  l.max_bytes = std::size_t{1} << 20;
+  l.max_depth = 32;
+  l.format = format;
+  l.needed_depth = 6;
+  return l;
+}
+
+/// Reads `path` through the strict JSON layer (json_reader.hpp).
+/// @throws StiffnessFileError naming the file and the JSON path.
+Json parse_file(const std::string& path, const std::string& format) {
   try {
-    *out = Json::parse(s.str());
-  } catch (const Json::parse_error& e) {
-    throw StiffnessFileError(path, "", std::string("invalid JSON (") + e.what() + "); expected a JSON document");
+    return geometry::read_json_file(path, limits(format));
+  } catch (const geometry::InputFileError& e) {
+    throw StiffnessFileError(e.file(), e.json_path(), e.problem());
   }
-  return *out;
 }
 
 void read_element(const Reader& rd, const Json& e, const std::string& p, Chain& c,
@@ -292,8 +309,8 @@ void read_element(const Reader& rd, const Json& e, const std::string& p, Chain& 
     }
   } else if (type == "parallelogram") {
     rd.keys(e, p, {"type", "length", "width", "angle", "bar", "model"});
-    const double L = rd.positive(e, p, "length", "bar length > 0 in the length unit") * rd.length();
-    const double d = rd.positive(e, p, "width", "width > 0 in the length unit") * rd.length();
+    const double L = rd.positive(e, p, "length", "bar length > 0 in the length unit", rd.length());
+    const double d = rd.positive(e, p, "width", "width > 0 in the length unit", rd.length());
     const double q = rd.number(e, p, "angle", "bar angle q in the angle unit") * rd.angle();
     const std::string model = rd.text(e, p, "model", "\"analytic\" or \"two_bar\"");
     if (model != "analytic" && model != "two_bar") rd.fail(p + "/model", "unknown model", "\"analytic\" or \"two_bar\"");
@@ -313,17 +330,12 @@ void read_element(const Reader& rd, const Json& e, const std::string& p, Chain& 
   }
 }
 
-}  // namespace
 
-StiffnessModelFile parse_stiffness_model(const std::string& text, const std::string& origin) {
-  Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw StiffnessFileError(origin, "", std::string("invalid JSON (") + e.what() + "); expected a JSON document");
-  }
+constexpr const char* kModelFormat = "pmloci-stiffness/1";
+
+StiffnessModelFile model_from_json(const Json& root, const std::string& origin) {
   Reader rd(origin);
-  rd.format(root, "pmloci-stiffness/1");
+  rd.format(root, kModelFormat);
   rd.keys(root, "", {"format", "name", "source", "notes", "units", "legs"});
   rd.units(root);
   StiffnessModelFile out;
@@ -366,29 +378,36 @@ StiffnessModelFile parse_stiffness_model(const std::string& text, const std::str
   return out;
 }
 
+}  // namespace
+
+StiffnessModelFile parse_stiffness_model(const std::string& text, const std::string& origin) {
+  Json root;
+  try {
+    root = geometry::parse_json_strict(text, origin, limits(kModelFormat));
+  } catch (const geometry::InputFileError& e) {
+    throw StiffnessFileError(e.file(), e.json_path(), e.problem());
+  }
+  return model_from_json(root, origin);
+}
+
 StiffnessModelFile load_stiffness_model(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw StiffnessFileError(path, "", "cannot open the file; expected a readable JSON file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_stiffness_model(s.str(), path);
+  return model_from_json(parse_file(path, kModelFormat), path);
 }
 
 OrthoglideParameters load_orthoglide_parameters(const std::string& path) {
-  Json root;
-  parse_file(path, &root);
+  const Json root = parse_file(path, "pmloci-stiffness-orthoglide/1");
   Reader rd(path);
   rd.format(root, "pmloci-stiffness-orthoglide/1");
   rd.keys(root, "", {"format", "name", "source", "notes", "units", "L", "r", "d",
                      "actuator_compliance", "foot", "bar", "puu_leg_scale"});
   rd.units(root);
   OrthoglideParameters p;
-  p.L = rd.positive(root, "", "L", "leg length > 0 in the length unit") * rd.length();
+  p.L = rd.positive(root, "", "L", "leg length > 0 in the length unit", rd.length());
   p.r = rd.number(root, "", "r", "platform offset >= 0 in the length unit") * rd.length();
   if (p.r < 0.0) rd.fail("/r", "negative", "platform offset >= 0");
-  p.d = rd.positive(root, "", "d", "parallelogram width > 0 in the length unit") * rd.length();
+  p.d = rd.positive(root, "", "d", "parallelogram width > 0 in the length unit", rd.length());
   p.actuator_compliance =
-      rd.positive(root, "", "actuator_compliance", "compliance > 0 in length/N") * rd.length();
+      rd.positive(root, "", "actuator_compliance", "compliance > 0 in length/N", rd.length());
   double Lf = 0.0;
   const BeamSection foot = rd.section(rd.at(root, "", "foot", "{\"tube\"|\"beam\": {..., L}}"), "/foot", &Lf);
   p.foot_compliance = beam_compliance(foot, Lf);
@@ -406,15 +425,14 @@ OrthoglideParameters load_orthoglide_parameters(const std::string& path) {
 }
 
 FiveBarStiffnessModel load_five_bar_model(const std::string& path) {
-  Json root;
-  parse_file(path, &root);
+  const Json root = parse_file(path, "pmloci-stiffness-five-bar/1");
   Reader rd(path);
   rd.format(root, "pmloci-stiffness-five-bar/1");
   rd.keys(root, "", {"format", "name", "source", "notes", "units", "actuator_stiffness", "link1", "link5"});
   rd.units(root);
   FiveBarStiffnessModel m;
   m.actuator_stiffness =
-      rd.positive(root, "", "actuator_stiffness", "stiffness > 0 in N length/rad") * rd.length();
+      rd.positive(root, "", "actuator_stiffness", "stiffness > 0 in N length/rad", rd.length());
   for (const char* key : {"link1", "link5"}) {
     const Json& j = rd.at(root, "", key, "{\"tube\"|\"beam\": {...}} without L");
     rd.keys(j, std::string("/") + key, {"tube", "beam"});

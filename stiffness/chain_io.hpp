@@ -17,19 +17,16 @@
 
 #include "stiffness/five_bar_stiffness.hpp"
 #include "stiffness/orthoglide.hpp"
+#include "geometry/input_file_error.hpp"
 #include "stiffness/vjm_chain.hpp"
 
 namespace pmloci::stiffness {
 
 /// Error in a stiffness file: what() reads "<file>: <json path>: <problem>; expected <form>".
 /// Derives from std::invalid_argument (bad input).
-class StiffnessFileError : public std::invalid_argument {
+class StiffnessFileError : public geometry::InputFileError {
  public:
-  StiffnessFileError(const std::string& file, const std::string& path, const std::string& message);
-  const std::string& json_path() const { return path_; }
-
- private:
-  std::string path_;
+  using geometry::InputFileError::InputFileError;
 };
 
 /// A manipulator read from a "pmloci-stiffness/1" file (lengths in metres inside).

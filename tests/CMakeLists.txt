@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(pmloci_geometry_tests
   geometry/orientation_test.cpp
   geometry/mechanism_io_test.cpp
+  geometry/json_reader_test.cpp
   geometry/inverse_kinematics_test.cpp
   geometry/jacobians_test.cpp
   geometry/forward_kinematics_test.cpp)
@@ -24,6 +25,10 @@ if(PMLOCI_BUILD_CLI)
 endif()
 if(PMLOCI_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+option(PMLOCI_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(PMLOCI_BUILD_FUZZERS AND PMLOCI_BUILD_CLI)
+  add_subdirectory(fuzz)
 endif()
 
 add_executable(pmloci_readme_test readme_test.cpp)

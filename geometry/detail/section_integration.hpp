@@ -93,15 +93,33 @@ struct Quadrature {
   double estimate = 0.0;  ///< sum of |K15 - G7| over the accepted intervals
   double bound = 0.0;     ///< sum over intervals of half-width * sum w_k bound_k (integrand rounding)
   int evaluations = 0;
+  /// false: the evaluation budget ran out; the remaining intervals were accepted as they were
+  /// and `estimate` includes their |K15 - G7| (the stated result of an unconverged integration).
+  bool converged = true;
 };
+
+/// Relative size of |K15 - G7| below which an interval is accepted whatever the tolerance: the
+/// rounding noise of the integrand (a sum of arc areas) relative to the interval's
+/// sum of half-width * w_k |f_k|. A tolerance below the noise of a large region (e.g. 1e-9 m^3
+/// on a 1e8 m^3 volume) would otherwise never be met.
+inline constexpr double kQuadratureNoise = 1e-13;
+
+/// Default budget of integrand evaluations of one adaptive_gauss_kronrod() call.
+inline constexpr int kQuadratureMaxEvaluations = 200000;
 
 /// Integrates f over [breaks.front(), breaks.back()], each piece between consecutive (sorted)
 /// breaks separately, by adaptive bisection with Gauss-Kronrod 7-15: an interval is accepted
-/// when |K15 - G7| <= tolerance * (its length / total length) or its half-width is below
-/// min_half. f(z, bound) returns the integrand and stores a bound on its error in `bound`.
+/// when |K15 - G7| <= tolerance * (its length / total length), when |K15 - G7| is at the rounding
+/// noise level (kQuadratureNoise relative to the interval's magnitude), or when its half-width is
+/// below min_half * (total length). After `max_evaluations` evaluations the remaining intervals
+/// are accepted as they are and the result says converged = false.
+/// f(z, bound) returns the integrand and stores a bound on its error in `bound`.
+/// @param tolerance absolute [integrand unit * length]; @param min_half relative to the total
+/// length of [breaks.front(), breaks.back()] (scale-free).
 template <class F>
 Quadrature adaptive_gauss_kronrod(F&& f, const std::vector<double>& breaks, double tolerance,
-                                  double min_half) {
+                                  double min_half,
+                                  int max_evaluations = kQuadratureMaxEvaluations) {
   // Gauss-Kronrod 7-15 nodes and weights on [-1, 1].
   static constexpr double kXk[8] = {0.991455371120813, 0.949107912342759, 0.864864423359769,
                                     0.741531185599394, 0.586087235467691, 0.405845151377397,
@@ -118,24 +136,30 @@ Quadrature adaptive_gauss_kronrod(F&& f, const std::vector<double>& breaks, doub
   for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
     if (breaks[k + 1] > breaks[k]) todo.emplace_back(breaks[k], breaks[k + 1]);
   }
+  const double smallest_half = min_half * length;
   while (!todo.empty()) {
     const auto [a, b] = todo.back();
     todo.pop_back();
     const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    double kronrod = 0.0, gauss = 0.0, rounding = 0.0;
+    double kronrod = 0.0, gauss = 0.0, rounding = 0.0, magnitude = 0.0;
     for (int i = 0; i < 8; ++i) {
       double bp = 0.0, bm = 0.0;
       const double fp = f(mid + half * kXk[i], bp);
       const double fm = i < 7 ? f(mid - half * kXk[i], bm) : 0.0;
       q.evaluations += i < 7 ? 2 : 1;
       kronrod += kWk[i] * (fp + fm);
+      magnitude += kWk[i] * (std::abs(fp) + std::abs(fm));
       rounding += kWk[i] * (bp + bm);
       if (i % 2 == 1) gauss += kWg[i / 2] * (i == 7 ? fp : fp + fm);
     }
     kronrod *= half;
     gauss *= half;
+    magnitude *= half;
     const double err = std::abs(kronrod - gauss);
-    if (err <= tolerance * (b - a) / length || half < min_half) {
+    const bool out_of_budget = q.evaluations >= max_evaluations;
+    if (out_of_budget) q.converged = false;
+    if (err <= tolerance * (b - a) / length || err <= kQuadratureNoise * magnitude ||
+        half < smallest_half || out_of_budget) {
       q.value += kronrod;
       q.estimate += err;
       q.bound += half * rounding;

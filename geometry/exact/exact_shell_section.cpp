@@ -458,12 +458,13 @@ ExactShellVolume exact_shell_volume(const std::vector<ShellSphere>& shells, doub
         bound = section.area_bound;
         return section.area;
       },
-      breaks, tolerance, 1e-12 * (v.z_max - v.z_min));
+      breaks, tolerance, 1e-12);
   v.volume = q.value;
   v.quadrature_estimate = q.estimate;
   v.rounding_bound = q.bound;
   v.sections = q.evaluations;
   v.error_bound = v.quadrature_estimate + v.rounding_bound;
+  v.converged = q.converged;
   return v;
 }
 

@@ -133,6 +133,7 @@ struct ExactShellVolume {
   int sections = 0;                  ///< exact sections evaluated
   int pieces = 0;                    ///< intervals between event heights
   double z_min = 0.0, z_max = 0.0;   ///< integration range
+  bool converged = true;             ///< false: the evaluation budget ran out (see ShellVolume)
 };
 
 /// Integrates the exact section area over z: [z_min, z_max] (the common range of the outer

@@ -64,3 +64,10 @@ target_link_libraries(pmloci_plot_cli_tests PRIVATE pmloci::plotting nlohmann_js
 target_compile_definitions(pmloci_plot_cli_tests PRIVATE PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>" PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 add_dependencies(pmloci_plot_cli_tests pmloci)
 gtest_discover_tests(pmloci_plot_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+# Reliability: option values, output targets, signals, full and read-only file systems, memory.
+add_executable(pmloci_reliability_cli_tests reliability_cli_test.cpp)
+target_include_directories(pmloci_reliability_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pmloci_reliability_cli_tests PRIVATE GTest::gtest_main pmloci_warnings)
+target_compile_definitions(pmloci_reliability_cli_tests PRIVATE PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>" PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
+add_dependencies(pmloci_reliability_cli_tests pmloci)
+gtest_discover_tests(pmloci_reliability_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")

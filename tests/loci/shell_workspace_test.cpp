@@ -200,6 +200,26 @@ TEST(ShellWorkspace, VolumeErrorEstimateHoldsAcrossTangencyHeights) {
   EXPECT_NEAR(fine.volume, 0.150618661012713, 1e-12);  // the exact sections' volume (exact_shell_section_test)
 }
 
+// Oracle: scale invariance, V(1000 x shells) = 1e9 V(shells). The prototype in metres x 1000
+// (a file with "length": "m" and the mm numbers: a 1e8 m^3 region) with the absolute tolerance
+// 1e-9 m^3 that the tool passes never finished: rounding noise of the section areas is far above
+// 1e-9 m^3 there. Now the intervals at the noise level are accepted and the work is bounded.
+TEST(ShellWorkspace, VolumeOfAHugeRegionFinishesWithTheScaledValue) {
+  const geometry::Mechanism m = geometry::load_mechanism(test::mechanism_path("prototype_table_3_1.json"));
+  const std::vector<LegShell> shells = leg_shells(m, geometry::rotation_from_euler({28 * M_PI / 180, 0, 0}));
+  std::vector<LegShell> big = shells;
+  for (LegShell& s : big) {
+    s.centre *= 1000.0;
+    s.r_in *= 1000.0;
+    s.r_out *= 1000.0;
+  }
+  const ShellVolume v = shell_volume(shells, 1e-12, 0.0);
+  const ShellVolume huge = shell_volume(big, 1e-9, 0.0);
+  EXPECT_TRUE(huge.converged);
+  EXPECT_LT(huge.sections, 100000) << "evaluations";
+  EXPECT_NEAR(huge.volume / 1e9, v.volume, 1e-11 * v.volume);
+}
+
 // Oracle: the volume of the lens of two balls, pi (R + r - d)^2 (d^2 + 2 d r - 3 r^2 + 2 d R +
 // 6 r R - 3 R^2) / (12 d).
 TEST(ShellWorkspace, LensOfTwoBalls) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "stiffness/orthoglide.hpp"
@@ -77,7 +79,7 @@ TEST(ChainIo, StrictValidationNamesPathAndExpectedForm) {
                "/legs/1", "does not end where leg 1 ends");
   expect_error(model_with(R"([])"), "/legs", "non-empty");
   expect_error(R"({"format": "pmloci-mechanism/1"})", "/format", "pmloci-stiffness/1");
-  expect_error("{not json", "", "invalid JSON");
+  expect_error("{not json", "", "not valid JSON");
   EXPECT_THROW(load_stiffness_model(kDir + "missing.json"), StiffnessFileError);
 }
 
@@ -89,6 +91,66 @@ TEST(ChainIo, UnitsAreConverted) {
   EXPECT_NEAR(leg_stiffness(mm.legs[0]).K(0, 0), 1e8, 1e-3);
   EXPECT_NEAR(leg_stiffness(m.legs[0]).K(0, 0), 1e8, 1e-3);
   EXPECT_NEAR(mm.legs[0].forward()(0, 3), 0.003, 1e-15);
+}
+
+/// Writes `text` to a fresh file in the test's temporary directory and returns its path.
+std::string temp_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "pmloci_chain_io_" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+/// The StiffnessFileError of loading five-bar model `text`.
+StiffnessFileError five_bar_error(const std::string& name, const std::string& text) {
+  const std::string path = temp_file(name, text);
+  try {
+    load_five_bar_model(path);
+  } catch (const StiffnessFileError& e) {
+    std::remove(path.c_str());
+    return e;
+  }
+  std::remove(path.c_str());
+  ADD_FAILURE() << "accepted " << name;
+  return StiffnessFileError("", "", "");
+}
+
+const std::string kFiveBarHead =
+    R"({"format": "pmloci-stiffness-five-bar/1", "units": {"length": "mm", "angle": "deg", "force": "N"}, )";
+const std::string kFiveBarLinks =
+    R"("link1": {"tube": {"E": 210000, "G": 81000, "outer": 30, "inner": 0}}, "link5": {"tube": {"E": 210000, "G": 81000, "outer": 30, "inner": 0}})";
+
+TEST(ChainIo, DeepNestingIsAnErrorNotACrash) {
+  // A value nested 200 000 arrays deep (400 kB) crashed the loader with a stack overflow.
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  const StiffnessFileError e =
+      five_bar_error("deep.json", kFiveBarHead + R"("notes": )" + deep + ", " + kFiveBarLinks + "}");
+  EXPECT_EQ(e.json_path().substr(0, 8), "/notes/0") << e.what();
+  EXPECT_NE(std::string(e.what()).find("nested more than 32 levels"), std::string::npos)
+      << e.what();
+}
+
+TEST(ChainIo, NumberOverflowAndDuplicateKeyNameFileAndPath) {
+  const StiffnessFileError overflow =
+      five_bar_error("overflow.json", kFiveBarHead + R"("actuator_stiffness": 1e400, )" + kFiveBarLinks + "}");
+  EXPECT_EQ(overflow.json_path(), "/actuator_stiffness") << overflow.what();
+  EXPECT_NE(std::string(overflow.what()).find("1e400"), std::string::npos);
+  EXPECT_NE(std::string(overflow.what()).find("overflow.json"), std::string::npos);
+  EXPECT_EQ(std::string(overflow.what()).find("json.exception"), std::string::npos);
+  const StiffnessFileError twice = five_bar_error(
+      "twice.json", kFiveBarHead + R"("actuator_stiffness": 2e7, "actuator_stiffness": 3e7, )" + kFiveBarLinks + "}");
+  EXPECT_EQ(twice.json_path(), "/actuator_stiffness") << twice.what();
+  EXPECT_NE(std::string(twice.what()).find("duplicate key"), std::string::npos);
+  // The leg-file format reads through the same layer.
+  expect_error(model_with(R"([{"elements": [{"type": "fixed", "motion": "tx", "value": 1, "value": 2}]}])"),
+               "/legs/0/elements/0/value", "duplicate key");
+}
+
+TEST(ChainIo, ValueThatVanishesInSiUnitsIsNamed) {
+  // 5e-324 mm is > 0 in the file and 0 m after conversion.
+  const StiffnessFileError e = five_bar_error(
+      "tiny.json", kFiveBarHead + R"("actuator_stiffness": 5e-324, )" + kFiveBarLinks + "}");
+  EXPECT_EQ(e.json_path(), "/actuator_stiffness") << e.what();
+  EXPECT_NE(std::string(e.what()).find("5e-324"), std::string::npos) << e.what();
 }
 
 }  // namespace
