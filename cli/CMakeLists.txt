@@ -4,6 +4,8 @@
 add_library(pmloci_cli STATIC
   app.cpp
   common.cpp
+  certified_det_j.cpp
+  defaults.cpp
   ik_command.cpp
   jacobian_command.cpp
   fk_command.cpp

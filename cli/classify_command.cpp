@@ -14,7 +14,9 @@
 /// Output units: lengths in the --units length unit (exact rationals are printed in metres),
 /// pitch in length unit per radian.
 
+#include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -22,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/certified_det_j.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "geometry/exact/exact_line.hpp"
@@ -29,6 +32,9 @@
 #include "geometry/exact/line_variety.hpp"
 #include "geometry/exact/mechanism_singularity.hpp"
 #include "geometry/exact/type2_predicate.hpp"
+#include "geometry/inverse_kinematics.hpp"
+#include "geometry/jacobians.hpp"
+#include "loci/locus_distance.hpp"
 
 namespace pmloci::cli {
 
@@ -54,7 +60,28 @@ struct ClassifyResult {
   ex::ExactPoseAnalysis analysis;
   ex::Type2Decision det_basis;
   std::optional<ex::Type2Decision> det_A;
+  /// The double pose analysed (the rounded one with --exact) and its values in the user's units.
+  g::Pose analysed;
+  std::array<double, 6> analysed_values{};
+  /// Largest change of a position coordinate [length unit] and of an angle [angle unit] by the
+  /// rounding of --exact.
+  double position_shift = 0.0, angle_shift = 0.0;
+  /// Certified distance to the Type II locus at the pose's orientation, and dexterity.
+  std::optional<loci::LocusDistance> distance;
+  double dexterity = std::nan(""), dexterity_at_nearest = std::nan("");
 };
+
+/// A rounding shift worth a warning: 1e-3 of the length unit, 1e-3 of the angle unit.
+constexpr double kRoundingWarning = 1e-3;
+
+/// Dexterity (jacobians.hpp) at a pose, NaN if unreachable.
+double dexterity_at(const g::Mechanism& m, const g::Pose& pose) {
+  const g::InverseKinematics ik = g::solve_ik(m, pose);
+  if (!ik.reachable) return std::nan("");
+  return g::dexterity(g::jacobians(m, ik).J, m.characteristic_length);
+}
+
+Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 /// "n/d", or "n" for an integer.
 std::string rational(const ex::Rational& q) {
@@ -244,6 +271,22 @@ std::string json_output(const Context& context, const ClassifyResult& r) {
       r.exact_pose ? Json(a.det_A_sign) : (r.det_A ? Json(r.det_A->sign) : Json(nullptr));
   root["rank"] = a.rank;
   root["singular"] = a.is_singular;
+  root["analysed_pose"] = pose_json(r.analysed_values);
+  if (r.exact_pose) {
+    root["rounding_shift"] = {{"position", r.position_shift}, {"angle", r.angle_shift}};
+  }
+  if (r.distance) {
+    const double f = 1.0 / g::metres_per(context.units.length);
+    const loci::LocusDistance& d = *r.distance;
+    root["locus_distance"] = {
+        {"lower", d.lower * f},
+        {"upper", number_or_null(d.upper * f)},
+        {"proven", "no Type II point within the cube of half-width lower (interval enclosure of "
+                   "det(basis)); a certified sign change of det J within upper along the gradient"},
+        {"nearest_point", d.nearest ? Json(doubles(*d.nearest * f)) : Json(nullptr)},
+        {"dexterity_at_nearest", number_or_null(r.dexterity_at_nearest)}};
+  }
+  root["dexterity"] = number_or_null(r.dexterity);
   root["variety"] = {{"code", ex::thesis_code(a.span.variety)},
                      {"name", ex::to_string(a.span.variety)},
                      {"description", ex::classical_name(a.span.variety)}};
@@ -313,6 +356,11 @@ std::string text_output(const Context& context, const ClassifyResult& r) {
     << ", " << r.input.values[4] << ", " << r.input.values[5] << " " << angle_name(u) << " ("
     << euler_name(context.euler) << ")\n";
   if (r.exact_pose) {
+    const std::array<double, 6>& v = r.analysed_values;
+    s << "rounded pose: x, y, z = " << v[0] << ", " << v[1] << ", " << v[2] << " " << length_name(u)
+      << "; phi, theta, psi = " << v[3] << ", " << v[4] << ", " << v[5] << " " << angle_name(u)
+      << " (moved by up to " << r.position_shift << " " << length_name(u) << " and "
+      << r.angle_shift << " " << angle_name(u) << ")\n";
     const ex::ExactPose& e = *r.exact_pose;
     s << "exact pose: p = (" << rational(e.position[0]) << ", " << rational(e.position[1]) << ", "
       << rational(e.position[2]) << ") m, tan(phi/2) = " << rational(e.tan_half_phi)
@@ -331,6 +379,21 @@ std::string text_output(const Context& context, const ClassifyResult& r) {
   s << "rank: " << a.rank << "\n";
   s << "singular: " << (a.is_singular ? "yes (Type II: the actuated lines are dependent)" : "no")
     << "\n";
+  s << "dexterity: " << r.dexterity << "\n";
+  if (r.distance) {
+    const loci::LocusDistance& d = *r.distance;
+    const double f = 1.0 / g::metres_per(u.length);
+    s << "distance to the Type II locus at this orientation: in [" << d.lower * f << ", "
+      << d.upper * f << "] " << length_name(u)
+      << " (proven: no locus point within the cube of half-width " << d.lower * f
+      << " " << length_name(u) << " (interval enclosure of det(basis)); a certified sign change of det J within "
+      << d.upper * f << " " << length_name(u) << " along the gradient)\n";
+    if (d.nearest) {
+      s << "nearest locus point found (on the gradient ray, not proven nearest): "
+        << vec_text(*d.nearest * f) << " " << length_name(u)
+        << ", dexterity there " << r.dexterity_at_nearest << "\n";
+    }
+  }
   const std::string code = ex::thesis_code(a.span.variety);
   s << "variety: " << (code.empty() ? "-" : code) << " " << ex::to_string(a.span.variety) << " ("
     << ex::classical_name(a.span.variety) << ")\n";
@@ -394,6 +457,29 @@ void run_classify(const ClassifyOptions& options) {
           ex::analyze_exact_pose(m, ex::to_exact(r.input.pose.p), ex::to_exact(r.input.pose.Q));
       r.det_basis = predicate.is_type2_singular(r.input.pose);
       r.det_A = predicate.sign_det_A(r.input.pose);
+    }
+    r.analysed = r.exact_pose ? ex::to_pose(*r.exact_pose) : r.input.pose;
+    r.analysed_values = values_from_pose(r.analysed, context.units, context.euler);
+    for (std::size_t k = 0; k < 6; ++k) {
+      double shift = std::abs(r.analysed_values[k] - r.input.values[k]);
+      if (k >= 3) shift = std::min(shift, std::abs(out_angle(2 * M_PI, context.units) - shift));
+      (k < 3 ? r.position_shift : r.angle_shift) = std::max(k < 3 ? r.position_shift : r.angle_shift, shift);
+    }
+    if (r.exact_pose && (r.position_shift > kRoundingWarning || r.angle_shift > kRoundingWarning)) {
+      std::cerr << "pmloci classify: warning: --exact --denominator " << options.denominator
+                << " moved the pose by up to " << r.position_shift << " " << length_name(context.units)
+                << " and " << r.angle_shift << " " << angle_name(context.units)
+                << " (half-angle tangents and metres with denominators <= " << options.denominator
+                << "); give a larger --denominator to stay closer\n";
+    }
+    if (r.analysis.reachable) {
+      r.dexterity = dexterity_at(m, r.analysed);
+      loci::LocusDistanceOptions lo;
+      lo.decider = exact_det_j_factory();
+      r.distance = loci::locus_distance(m, r.analysed, lo);
+      if (r.distance->nearest) {
+        r.dexterity_at_nearest = dexterity_at(m, g::Pose{*r.distance->nearest, r.analysed.Q});
+      }
     }
   } catch (const std::invalid_argument& e) {
     throw usage_error(context.mechanism_path +

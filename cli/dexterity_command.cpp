@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/defaults.hpp"
 #include "loci/dexterity_map.hpp"
 #include "plotting/dexterity_figure.hpp"
 
@@ -17,18 +18,25 @@ namespace pmloci::cli {
 
 namespace {
 
+using geometry::AngleUnit;
+using geometry::LengthUnit;
+/// Defaults (section 3.5, Fig. 3.9): z = 200 mm, (15, 0, 0) deg, half width 300 mm.
+const OrientationDefault kOrientation{{15, 0, 0}, AngleUnit::degree};
+const LengthDefault kZ{200, LengthUnit::millimetre}, kHalfWidth{300, LengthUnit::millimetre};
+
 struct DexterityOptions {
   std::string mechanism;
-  std::string orientation = "15,0,0";
-  std::string z = "200";
-  std::string half_width = "300";
+  std::string orientation, z, half_width;  ///< empty: the defaults above
   int n = 101;
   std::string out = "pmloci-dexterity";
   CommonOptions common;
 };
 
-void run(const DexterityOptions& o) {
+void run(DexterityOptions o) {
   const Context context = make_context(o.mechanism, o.common);
+  o.orientation = text_or_default(o.orientation, kOrientation, context);
+  o.z = text_or_default(o.z, kZ, context);
+  o.half_width = text_or_default(o.half_width, kHalfWidth, context);
   const std::string len = length_name(context.units), ang = angle_name(context.units);
   const OrientationInput orientation = parse_orientation(o.orientation, "--orientation", context);
   const geometry::EulerAngles& e = orientation.angles;
@@ -57,9 +65,9 @@ void run(const DexterityOptions& o) {
   Json j = json_header("dexterity", context);
   j["definition"] = "sigma_min / sigma_max of [J_p, J_omega / L], L = characteristic length";
   j["characteristic_length"] = out_length(context.mechanism.characteristic_length, context.units);
-  j["z"] = o.z;
+  j["z"] = out_length(z, context.units);
   j["orientation"] = {{"phi", a[0]}, {"theta", a[1]}, {"psi", a[2]}};
-  j["grid"] = {{"n", o.n}, {"half_width", o.half_width}};
+  j["grid"] = {{"n", o.n}, {"half_width", out_length(w, context.units)}};
   j["reachable_nodes"] = map.reachable;
   j["mean"] = map.mean;
   j["min"] = map.min;
@@ -83,10 +91,12 @@ void add_dexterity_command(CLI::App& app) {
       "Dexterity map on an (x, y) grid at height --z and one orientation (Fig. 3.9): CSV, JSON "
       "summary, and a figure with a colour bar");
   sub->add_option("mechanism", o->mechanism, "Mechanism file (JSON)")->required();
-  sub->add_option("--orientation", o->orientation, "phi,theta,psi in the angle unit (default 15,0,0)");
-  sub->add_option("--z", o->z, "Height in the length unit (default 200)");
+  sub->add_option("--orientation", o->orientation,
+                  "phi,theta,psi in the angle unit (default " + describe(kOrientation) + ")");
+  sub->add_option("--z", o->z, "Height in the length unit (default " + describe(kZ) + ")");
   sub->add_option("--half-width", o->half_width,
-                  "Half width of the square grid centred on the z axis, length unit (default 300)");
+                  "Half width of the square grid centred on the z axis, length unit (default " +
+                      describe(kHalfWidth) + ")");
   sub->add_option("--n", o->n, "Nodes per side (default 101)");
   sub->add_option("--out", o->out, "Output directory (default pmloci-dexterity)");
   add_model_options(*sub, o->common);

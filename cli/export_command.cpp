@@ -17,6 +17,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/defaults.hpp"
 #include "cli/mesh_export.hpp"
 #include "geometry/exact/mesh_io.hpp"
 #include "geometry/exact/surface_mesh.hpp"
@@ -32,7 +33,7 @@ namespace ex = geometry::exact;
 struct ExportOptions {
   std::string mechanism;
   std::string what;
-  std::string orientation = "10,30,30";
+  std::string orientation;  ///< empty: kOrientation
   std::string box;
   std::string clip;
   std::string tolerance;
@@ -44,6 +45,8 @@ struct ExportOptions {
   CommonOptions common;
 };
 
+/// Default orientation (10, 30, 30) deg, standard Euler angles (Fig. 4.3).
+const OrientationDefault kOrientation{{10, 30, 30}, geometry::AngleUnit::degree};
 /// Default tolerance: 0.5 mm.
 constexpr double kDefaultTolerance = 0.5e-3;
 /// The meshing box exceeds the region's box by this fraction of its diagonal on every side.
@@ -77,7 +80,8 @@ void run(const ExportOptions& o) {
   const Context context = make_context(o.mechanism, o.common);
   check_output_path(o.out, "--out");
   const std::string len = length_name(context.units);
-  const OrientationInput orientation = parse_orientation(o.orientation, "--orientation", context);
+  const OrientationInput orientation = parse_orientation(
+      text_or_default(o.orientation, kOrientation, context), "--orientation", context);
   const Eigen::Matrix3d Q = rotation_from_angles(orientation.angles, context.euler);
   ex::SurfaceMeshOptions mo;
   mo.tolerance = o.tolerance.empty()
@@ -258,7 +262,7 @@ void add_export_command(CLI::App& app) {
                   "delta_theta3) or workspace")
       ->required();
   sub->add_option("--orientation", o->orientation,
-                  "phi,theta,psi in the angle unit (default 10,30,30 in deg)");
+                  "phi,theta,psi in the angle unit (default " + describe(kOrientation) + ")");
   sub->add_option("--box", o->box, "xmin,xmax,ymin,ymax,zmin,zmax in the length unit");
   sub->add_option("--clip", o->clip,
                   "workspace, box or both (default: workspace; both when --box is given)");

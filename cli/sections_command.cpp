@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/defaults.hpp"
 #include "loci/shell_workspace.hpp"
 #include "loci/singularity_free_region.hpp"
 #include "loci/type2_locus.hpp"
@@ -23,19 +24,22 @@ namespace {
 struct SectionsOptions {
   std::string mechanism;
   std::string actuation_case;
-  std::string orientation = "10,10,10";
+  std::string orientation;  ///< empty: kOrientation
   int nx = 160, ny = 200, nz = 100;
   std::string box;
   std::string loci;
   std::string out;
   std::string type_map;
   std::string type_map_angles = "theta,psi";
-  std::string type_map_range = "-60,60,25";
+  std::string type_map_range;  ///< empty: -60 deg, 60 deg, 25 values
   std::string pose;
   int region_n = 48;
   int conic_samples = 720;
   CommonOptions common;
 };
+
+/// Default orientation (10, 10, 10) deg, standard Euler angles (Fig. 4.8 (a)).
+const OrientationDefault kOrientation{{10, 10, 10}, geometry::AngleUnit::degree};
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -87,7 +91,8 @@ void run(const SectionsOptions& o) {
   if (o.conic_samples < 16 || o.conic_samples > 100000) {
     throw usage_error("--conic-samples: expected an integer in [16, 100000]");
   }
-  const OrientationInput orientation = parse_orientation(o.orientation, "--orientation", context);
+  const OrientationInput orientation = parse_orientation(
+      text_or_default(o.orientation, kOrientation, context), "--orientation", context);
   const Eigen::Matrix3d Q = rotation_from_angles(orientation.angles, context.euler);
 
   // The locus: the family kernels or a derived table.
@@ -175,12 +180,16 @@ void run(const SectionsOptions& o) {
     }
     const std::array<int, 2> varied{angle_index(names[0]), angle_index(names[1])};
     if (varied[0] == varied[1]) throw usage_error("--type-map-angles: expected two distinct names");
+    const std::string range =
+        !o.type_map_range.empty()                    ? o.type_map_range
+        : u.angle == geometry::AngleUnit::degree ? std::string("-60,60,25")
+                                                 : csv_number(-M_PI / 3) + "," + csv_number(M_PI / 3) + ",25";
     const std::vector<double> r =
-        parse_number_list(o.type_map_range, 3, "--type-map-range", "min,max,count in " + ang);
+        parse_number_list(range, 3, "--type-map-range", "min,max,count in " + ang);
     const int n = static_cast<int>(r[2]);
     if (!(r[0] < r[1]) || r[2] != n || n < 2 || n > 2001) {
       throw usage_error("--type-map-range: expected min < max and an integer count in [2, 2001], "
-                        "got \"" + o.type_map_range + "\"");
+                        "got \"" + range + "\"");
     }
     std::vector<double> values;
     for (int i = 0; i < n; ++i) values.push_back(in_angle(r[0] + (r[1] - r[0]) * i / (n - 1), u));
@@ -264,7 +273,7 @@ void add_sections_command(CLI::App& app) {
                   "Actuation case: 1 (theta_i2, theta_i3) or 2 (theta_i1, delta_theta_i3)")
       ->required();
   sub->add_option("--orientation", o->orientation,
-                  "phi,theta,psi in the angle unit (default 10,10,10, Fig. 4.8 (a))");
+                  "phi,theta,psi in the angle unit (default " + describe(kOrientation) + ", Fig. 4.8 (a))");
   sub->add_option("--nx", o->nx, "x-values of the grid (default 160)");
   sub->add_option("--ny", o->ny, "y-values of the grid (default 200)");
   sub->add_option("--nz", o->nz, "z-planes (default 100)");
@@ -284,7 +293,7 @@ void add_sections_command(CLI::App& app) {
                   "The two varied angles of the type map (default theta,psi; the third is taken "
                   "from --orientation)");
   sub->add_option("--type-map-range", o->type_map_range,
-                  "min,max,count of both varied angles, angle unit (default -60,60,25)");
+                  "min,max,count of both varied angles, angle unit (default -60 deg, 60 deg, 25)");
   sub->add_option("--pose", o->pose,
                   "x,y,z in the length unit: report the singularity-free region around it "
                   "(volume at --region-n and twice it)");

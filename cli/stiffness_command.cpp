@@ -17,6 +17,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/defaults.hpp"
 #include "plotting/stiffness_figure.hpp"
 #include "stiffness/chain_io.hpp"
 #include "stiffness/five_bar_stiffness.hpp"
@@ -36,16 +37,18 @@ struct StiffnessOptions {
   std::string characteristic_length;
   std::string direction = "0,0,1";
   bool grid = false;
-  std::string z = "300";
-  std::string orientation = "0,0,0";
-  std::string centre = "0,0";
-  std::string half_width = "300";
+  std::string z, orientation, centre, half_width;  ///< empty: the defaults below
   int n = 101;
   int threads = 0;
   std::string out = "pmloci-stiffness";
   std::string figure;
   CommonOptions common;
 };
+
+/// Defaults of --grid: z = 300 mm, (0, 0, 0), centre (0, 0), half width 300 mm.
+const LengthDefault kZ{300, g::LengthUnit::millimetre}, kHalfWidth{300, g::LengthUnit::millimetre};
+const LengthsDefault kCentre{{0, 0}, g::LengthUnit::millimetre};
+const OrientationDefault kOrientation{{0, 0, 0}, g::AngleUnit::degree};
 
 /// Metres per length unit.
 double metres_per_unit(const g::Units& units) { return in_length(1.0, units); }
@@ -177,9 +180,13 @@ void run_pose(const StiffnessOptions& o, const Context& context, const s::FiveBa
   write_output(context, j.dump(2) + "\n");
 }
 
-void run_grid(const StiffnessOptions& o, const Context& context, const s::FiveBarStiffnessModel& model,
+void run_grid(StiffnessOptions o, const Context& context, const s::FiveBarStiffnessModel& model,
               double L, const Eigen::Vector3d& u) {
   const std::string len = length_name(context.units);
+  o.z = text_or_default(o.z, kZ, context);
+  o.orientation = text_or_default(o.orientation, kOrientation, context);
+  o.centre = text_or_default(o.centre, kCentre, context);
+  o.half_width = text_or_default(o.half_width, kHalfWidth, context);
   const OrientationInput orientation = parse_orientation(o.orientation, "--orientation", context);
   const double z = in_length(parse_number(o.z, "--z", "a height in " + len), context.units);
   const std::vector<double> c = parse_number_list(o.centre, 2, "--centre", "x,y in " + len);
@@ -228,9 +235,9 @@ void run_grid(const StiffnessOptions& o, const Context& context, const s::FiveBa
       "largest eigenvalues of the translational and rotational 3 x 3 blocks of C = K^-1, and "
       "u^T C_tt u along --direction";
   j["characteristic_length"] = out_length(L, context.units);
-  j["z"] = o.z;
+  j["z"] = out_length(z, context.units);
   j["orientation"] = {{"phi", orientation.given[0]}, {"theta", orientation.given[1]}, {"psi", orientation.given[2]}};
-  j["grid"] = {{"n", o.n}, {"centre", o.centre}, {"half_width", o.half_width}};
+  j["grid"] = {{"n", o.n}, {"centre", c}, {"half_width", out_length(w, context.units)}};
   j["reachable_nodes"] = map.reachable;
   j["median_lambda_min"] = map.median_lambda_min * m;
   std::string figure_png;
@@ -293,10 +300,12 @@ void add_stiffness_command(CLI::App& app) {
                   "data/stiffness/five_bar_prototype.json)");
   sub->add_option("--legs", o->legs, "A pmloci-stiffness/1 manipulator file, used alone");
   sub->add_option("--direction", o->direction, "Direction ux,uy,uz of the directional compliance (default 0,0,1)");
-  sub->add_option("--z", o->z, "Grid height in the length unit (default 300)");
-  sub->add_option("--orientation", o->orientation, "Grid orientation phi,theta,psi in the angle unit (default 0,0,0)");
-  sub->add_option("--centre", o->centre, "Grid centre x,y in the length unit (default 0,0)");
-  sub->add_option("--half-width", o->half_width, "Grid half width in the length unit (default 300)");
+  sub->add_option("--z", o->z, "Grid height in the length unit (default " + describe(kZ) + ")");
+  sub->add_option("--orientation", o->orientation,
+                  "Grid orientation phi,theta,psi in the angle unit (default " + describe(kOrientation) + ")");
+  sub->add_option("--centre", o->centre, "Grid centre x,y in the length unit (default " + describe(kCentre) + ")");
+  sub->add_option("--half-width", o->half_width,
+                  "Grid half width in the length unit (default " + describe(kHalfWidth) + ")");
   sub->add_option("--n", o->n, "Grid nodes per side, 2..1001 (default 101)");
   sub->add_option("--threads", o->threads, "Threads for the grid (0 = all cores; results do not depend on it)");
   sub->add_option("--out", o->out, "Output directory of --grid (default pmloci-stiffness)");

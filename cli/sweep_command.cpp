@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/certified_det_j.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "loci/design_sweep.hpp"
@@ -58,6 +59,21 @@ std::vector<double> parse_axis(const std::string& text, const std::string& optio
   return v;
 }
 
+/// The certified decision of sign(det J) at the V2 reference ("" for V1).
+std::string det_j_reference(const loci::SweepSpec& spec, const loci::SweepEntry& e) {
+  return spec.volume == loci::SweepVolume::v2 ? loci::to_string(e.det_j_reference) : "";
+}
+
+/// "V = 0: n proven empty, m undecided" over the computed entries.
+std::string status_summary(const loci::SweepResult& res) {
+  int empty = 0, undecided = 0;
+  for (const loci::SweepEntry& e : res.entries) {
+    empty += e.emptiness == loci::EmptinessStatus::proven_empty;
+    undecided += e.emptiness == loci::EmptinessStatus::undecided;
+  }
+  return "V = 0: " + std::to_string(empty) + " proven empty, " + std::to_string(undecided) + " undecided";
+}
+
 void run(const SweepOptions& o, const SweepBackend& backend) {
   const Context context = make_context(o.mechanism, o.common);
   const geometry::Units& u = context.units;
@@ -88,6 +104,7 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
   if (spec.volume == loci::SweepVolume::v2 && context.mechanism.actuated_count() != 6) {
     throw usage_error("--volume v2 applies the det J condition and needs 6 actuated joints");
   }
+  spec.constraints.det_j_decider = spec.coupled.constraints.det_j_decider = exact_det_j_factory();
   if (!o.resolution.empty()) {
     const std::vector<double> v = parse_number_list(o.resolution, 2, "--resolution",
                                                     spec.volume == loci::SweepVolume::v1 ? "n_polar,n_azimuth" : "n_phi,n_z");
@@ -164,12 +181,14 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
     std::vector<std::string> head = {"index", "alpha1[" + ang + "]", "alpha2[" + ang + "]", "r[" + len + "]",
                                      "phi_av[" + ang + "]", std::string(loci::to_string(spec.volume)) + "[" + vunit + "]"};
     for (int k = 0; k <= loci::kConstraintKinds; ++k) head.push_back(std::string("active_") + loci::to_string(static_cast<loci::ConstraintKind>(k)));
+    head.insert(head.end(), {"emptiness", "search_boxes", "det_j_reference"});
     text = csv_line(head);
     for (const loci::SweepEntry& e : res.entries) {
       std::vector<std::string> row = {std::to_string(e.index), csv_number(out_angle(e.alpha1, u)),
                                       csv_number(out_angle(e.alpha2, u)), csv_number(out_length(e.r, u)),
                                       csv_number(out_angle(e.phi_av, u)), csv_number(e.volume * vf)};
       for (int k = 0; k <= loci::kConstraintKinds; ++k) row.push_back(std::to_string(e.active_counts[static_cast<std::size_t>(k)]));
+      row.insert(row.end(), {loci::to_string(e.emptiness), std::to_string(e.search_boxes), det_j_reference(spec, e)});
       text += csv_line(row);
     }
   } else {
@@ -184,7 +203,9 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
       for (int k = 0; k <= loci::kConstraintKinds; ++k) c[loci::to_string(static_cast<loci::ConstraintKind>(k))] = e.active_counts[static_cast<std::size_t>(k)];
       entries.push_back({{"index", e.index}, {"alpha1", out_angle(e.alpha1, u)}, {"alpha2", out_angle(e.alpha2, u)},
                          {"r", out_length(e.r, u)}, {"phi_av", std::isnan(e.phi_av) ? Json(nullptr) : Json(out_angle(e.phi_av, u))},
-                         {"volume", e.volume * vf}, {"active_constraints", c}});
+                         {"volume", e.volume * vf}, {"active_constraints", c},
+                         {"emptiness", loci::to_string(e.emptiness)}, {"search_boxes", e.search_boxes},
+                         {"det_j_reference", det_j_reference(spec, e)}});
     }
     j["entries"] = entries;
     if (best >= 0) j["best_index"] = res.entries[static_cast<std::size_t>(best)].index;
@@ -215,7 +236,7 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
     const plotting::SurfaceFigure f = plotting::plot_surface(
         grid, o.figure, stem,
         context.mechanism.name + ": " + loci::to_string(spec.volume) + "(alpha_1, r), alpha_2 = " +
-            csv_number(out_angle(spec.alpha2[0], u)) + " " + ang);
+            csv_number(out_angle(spec.alpha2[0], u)) + " " + ang + "; " + status_summary(res));
     std::cout << "pmloci sweep: figure " << f.svg << ", " << f.png << "\n";
   }
   std::cout << "pmloci sweep: " << res.entries.size() << " designs";
@@ -225,7 +246,7 @@ void run(const SweepOptions& o, const SweepBackend& backend) {
               << " at alpha1 = " << out_angle(e.alpha1, u) << ", alpha2 = " << out_angle(e.alpha2, u)
               << " " << ang << ", r = " << out_length(e.r, u) << " " << len;
   }
-  std::cout << "; wrote " << o.out << "\n";
+  std::cout << "; " << status_summary(res) << "; wrote " << o.out << "\n";
 }
 
 }  // namespace

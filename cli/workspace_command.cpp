@@ -17,6 +17,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/certified_det_j.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/type2_figures.hpp"
@@ -119,6 +120,7 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
   if (!o.orientation.empty()) e = parse_orientation(o.orientation, "--orientation", context).angles;
   const Eigen::Matrix3d Q = rotation_from_angles(e, context.euler);
   loci::ConstraintSet set = parse_constraints(o.constraints);
+  set.det_j_decider = exact_det_j_factory();
   loci::RaySearchOptions ro;
   if (!o.resolution.empty()) {
     const auto r = parse_two_ints(o.resolution, "--resolution", "n_polar,n_azimuth", 3, 4, 10000);
@@ -155,7 +157,10 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
         loci::constant_orientation_workspace(context.mechanism, Q, without, probe);
     if (!c.empty) {
       ro.centre = c.centre;
-      set.det_j_reference_sign = loci::det_j_sign(context.mechanism, geometry::Pose{c.centre, Q});
+      set.det_j_reference_sign =
+          loci::det_j_sign(context.mechanism, geometry::Pose{c.centre, Q}, set.det_j_decider);
+      // det J = 0 (proven) or undefined at the reference: its sign cannot be used (as V2).
+      if (set.det_j_reference_sign == 0.0) set.set(loci::ConstraintKind::det_j_sign, false);
     }
   }
   const loci::ConstantOrientationWorkspace w = loci::constant_orientation_workspace(context.mechanism, Q, set, ro);
@@ -191,6 +196,8 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
                      {"march_step", out_length(ro.march_step, u)}, {"tolerance", out_length(ro.tolerance, u)},
                      {"mode", o.mode}};
   j["empty"] = w.empty;
+  j["emptiness"] = loci::to_string(w.emptiness);
+  j["search_boxes"] = w.search_boxes;
   j["centre"] = {out_length(w.centre.x(), u), out_length(w.centre.y(), u), out_length(w.centre.z(), u)};
   const double f = out_length(1.0, u);
   j["volume"] = w.volume * f * f * f;
@@ -202,7 +209,9 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
   j["boundary_csv"] = csv_path;
   const std::string json_path = (std::filesystem::path(o.out) / "workspace.json").string();
   write_file_atomically(json_path, j.dump(2) + "\n");
-  std::cout << "pmloci workspace: V1 = " << w.volume << " m^3";
+  std::cout << "pmloci workspace: V1 = " << w.volume << " m^3 (" << loci::to_string(w.emptiness);
+  if (w.search_boxes > 0) std::cout << ", certified search over " << w.search_boxes << " boxes";
+  std::cout << ")";
   for (int k = 0; k <= loci::kConstraintKinds; ++k) {
     const int c = w.active_counts[static_cast<std::size_t>(k)];
     if (c > 0) std::cout << ", " << loci::to_string(static_cast<loci::ConstraintKind>(k)) << " " << c;
@@ -238,6 +247,7 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
     co.constraints = parse_constraints(o.constraints);
     co.constraints.set(loci::ConstraintKind::det_j_sign, false);
   }
+  co.constraints.det_j_decider = exact_det_j_factory();
   const loci::CoupledWorkspace w = loci::coupled_workspace(context.mechanism, x, y, psi, co);
   make_out_dir(o.out);
   std::string csv = csv_line({"plane", "line", "z[" + len + "]", "phi[" + ang + "]", "theta[" + ang + "]",
@@ -262,6 +272,7 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
   j["det_j_sign"] = co.det_j_sign;
   j["reference_det_sign"] = w.reference_det_sign;
   j["reference_singular"] = w.reference_singular;
+  j["reference_det_j_decision"] = loci::to_string(w.reference_status);
   j["empty"] = w.empty;
   const double fl = out_length(1.0, u), fa = out_angle(1.0, u);
   j["volume"] = w.volume * fl * fa * fa;

@@ -1,7 +1,7 @@
 # pmloci::loci: workspaces and singularity loci. Depends on pmloci::geometry only; compiles the
 # checked-in generated kernels of generated/.
 find_package(Threads REQUIRED)
-add_library(pmloci_loci STATIC type2_locus.cpp shell_workspace.cpp dexterity_map.cpp parallel.cpp constraints.cpp constrained_workspace.cpp coupled_workspace.cpp design_sweep.cpp
+add_library(pmloci_loci STATIC type2_locus.cpp shell_workspace.cpp dexterity_map.cpp parallel.cpp constraints.cpp feasible_search.cpp det_j_decision.cpp locus_distance.cpp constrained_workspace.cpp coupled_workspace.cpp design_sweep.cpp
   locus_surfaces.cpp
   type2_sections.cpp singularity_free_region.cpp)
 add_library(pmloci::loci ALIAS pmloci_loci)

@@ -119,27 +119,27 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
     return s(p, first);
   };
   // (3.10) is constant at constant orientation.
-  if (set.enabled(ConstraintKind::rotation_sign) && !(standard_phi(Q) > 0.0)) return w;
+  if (set.enabled(ConstraintKind::rotation_sign) && !(standard_phi(Q) > 0.0)) {
+    w.emptiness = EmptinessStatus::proven_empty;
+    return w;
+  }
 
-  // S3: the centre.
-  const auto box = leg_length_bounding_box(m, Q, set);
-  if (o.centre) {
-    w.centre = *o.centre;
-    if (!member(w.centre, full, nullptr)) return w;
-  } else {
-    if ((box[0].array() >= box[1].array()).any()) return w;
-    std::vector<Eigen::Vector3d> feasible;
+  // S3: the centre: centroid of the feasible nodes of a grid over [lo, hi] (and of `extra`), or
+  // the feasible candidate nearest to it; false if there is none.
+  auto grid_centre = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                         const std::vector<Eigen::Vector3d>& extra) {
+    std::vector<Eigen::Vector3d> feasible = extra;
     const int n = o.centre_grid;
     for (int a = 0; a < n; ++a) {
       for (int b = 0; b < n; ++b) {
         for (int c = 0; c < n; ++c) {
           const Eigen::Vector3d f((a + 0.5) / n, (b + 0.5) / n, (c + 0.5) / n);
-          const Eigen::Vector3d p = box[0] + f.cwiseProduct(box[1] - box[0]);
+          const Eigen::Vector3d p = lo + f.cwiseProduct(hi - lo);
           if (member(p, full, nullptr)) feasible.push_back(p);
         }
       }
     }
-    if (feasible.empty()) return w;
+    if (feasible.empty()) return false;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& p : feasible) mean += p;
     mean /= static_cast<double>(feasible.size());
@@ -151,7 +151,22 @@ ConstantOrientationWorkspace constant_orientation_workspace(const geometry::Mech
                                      return (a - mean).squaredNorm() < (b - mean).squaredNorm();
                                    });
     }
+    return true;
+  };
+  const auto box = leg_length_bounding_box(m, Q, set);
+  if (o.centre) {
+    w.centre = *o.centre;
+    if (!member(w.centre, full, nullptr)) return w;
+  } else if ((box[0].array() >= box[1].array()).any() || !grid_centre(box[0], box[1], {})) {
+    // No node of the grid is feasible: the certified search decides.
+    const FeasibleSearchResult found = find_feasible_point(m, Q, set, o.search);
+    w.search_boxes = found.boxes;
+    w.evaluations += found.boxes;
+    w.emptiness = found.status;
+    if (found.status != EmptinessStatus::not_empty) return w;
+    grid_centre(found.region[0], found.region[1], {found.point});
   }
+  w.emptiness = EmptinessStatus::not_empty;
   w.empty = false;
 
   const std::vector<LegShell> shells = leg_shells(m, Q);

@@ -5,7 +5,10 @@
 /// Boundary algorithms):
 ///   S3  a box grid over the bounding box of the leg-length region (and z > 0) is tested; the
 ///       centroid of the feasible nodes (or, if infeasible, the feasible node nearest to it) is
-///       the centre O_c;
+///       the centre O_c. If no node is feasible, the certified branch and prune of
+///       feasible_search.hpp either finds a feasible point — then the same rule on a grid over
+///       the boxes it could not prune (the found point among the candidates) gives O_c — or proves
+///       the workspace empty, or ends undecided at its budget (`emptiness` says which);
 ///   S4  rays from O_c over a (polar, azimuth) grid: polar phi_c = 0..180 deg with n_polar nodes,
 ///       azimuth theta_c = 0..360 deg with n_azimuth nodes (the last repeats the first); the
 ///       thesis's resolution is n_polar = 91, n_azimuth = 61 (section 3.3.3.3);
@@ -35,6 +38,7 @@
 
 #include "geometry/mechanism.hpp"
 #include "loci/constraints.hpp"
+#include "loci/feasible_search.hpp"
 
 namespace pmloci::loci {
 
@@ -53,12 +57,20 @@ struct RaySearchOptions {
   RayMode mode = RayMode::first_exit;
   std::optional<Eigen::Vector3d> centre;  ///< O_c [m]; empty = step S3
   int centre_grid = 12;         ///< nodes per axis of the S3 box grid (>= 2)
+  /// Budget of the certified search run when no node of the S3 grid is feasible.
+  FeasibleSearchOptions search;
 };
 
 /// The workspace found by the ray search.
 struct ConstantOrientationWorkspace {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< O_c [m]
   bool empty = true;   ///< true if no feasible centre was found (volume 0)
+  /// How emptiness was established: not_empty (a feasible centre), proven_empty (rotation sign
+  /// (3.10) violated, or every box of the certified search pruned), undecided (budget spent, or
+  /// the given centre is infeasible).
+  EmptinessStatus emptiness = EmptinessStatus::undecided;
+  /// Boxes examined by the certified search (0 if the S3 grid found a feasible node).
+  std::int64_t search_boxes = 0;
   int n_polar = 0, n_azimuth = 0;
   std::vector<double> polar, azimuth;  ///< ray angles [rad]
   /// First-exit radius of ray (i, j) at radius[i * n_azimuth + j] [m] (W_rho of S4).

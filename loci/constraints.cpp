@@ -125,6 +125,14 @@ bool det_j_from_points(const geometry::Mechanism& m, const geometry::Pose& pose,
   return true;
 }
 
+/// True iff every actuated leg is solved (det J of the IK is defined up to Type I).
+bool all_actuated_solved(const geometry::Mechanism& m, const LegPoints* legs) {
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    if (!m.legs[i].actuated.empty() && legs[i].status != geometry::LegStatus::ok) return false;
+  }
+  return true;
+}
+
 /// Cone margin of (3.4) [rad] of a solved leg.
 double cone_margin(const geometry::Leg& leg, const Eigen::Vector3d& n3, const Eigen::Matrix3d& Q) {
   const Eigen::Vector3d j = -(Q * leg.cone_axis);
@@ -208,25 +216,27 @@ double singular_cylinder_radius(const geometry::Mechanism& m, const ConstraintSe
   return std::sqrt(std::max(0.0, b * b + r * r - 2.0 * b * r * std::cos(phi)));
 }
 
-double det_j_sign(const geometry::Mechanism& m, const geometry::Pose& pose) {
-  PMLOCI_CHECK_ARG(m.actuated_count() == 6, "needs 6 actuated joints, the mechanism has " << m.actuated_count());
-  std::vector<LegPoints> legs(m.legs.size());
-  for (std::size_t i = 0; i < m.legs.size(); ++i) {
-    const Eigen::Vector3d qb = pose.Q * m.legs[i].platform;
-    leg_points(m.legs[i], pose.p, qb, true, legs[i]);
-  }
-  double det = 0.0;
-  if (!det_j_from_points(m, pose, legs.data(), det) || !std::isfinite(det)) return 0.0;
-  return det > 0.0 ? 1.0 : (det < 0.0 ? -1.0 : 0.0);
+DetJDecision decide_det_j(const geometry::Mechanism& m, const geometry::Pose& pose,
+                          const DetJDeciderFactory& factory) {
+  return (factory ? factory(m) : interval_det_j_decider(m))(pose);
 }
 
-double segment_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
-                        const Eigen::Vector3d& b0, const Eigen::Vector3d& b1) {
+double det_j_sign(const geometry::Mechanism& m, const geometry::Pose& pose,
+                  const DetJDeciderFactory& decider) {
+  PMLOCI_CHECK_ARG(m.actuated_count() == 6, "needs 6 actuated joints, the mechanism has " << m.actuated_count());
+  const DetJDecision d = decide_det_j(m, pose, decider);
+  return d.decided() ? static_cast<double>(d.sign) : 0.0;
+}
+
+std::pair<double, double> segment_closest_parameters(const Eigen::Vector3d& a0,
+                                                     const Eigen::Vector3d& a1,
+                                                     const Eigen::Vector3d& b0,
+                                                     const Eigen::Vector3d& b1) {
   // Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9).
   const Eigen::Vector3d d1 = a1 - a0, d2 = b1 - b0, r = a0 - b0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   double s = 0.0, t = 0.0;
-  if (a <= 0.0 && e <= 0.0) return r.norm();
+  if (a <= 0.0 && e <= 0.0) return {s, t};
   if (a <= 0.0) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -247,7 +257,13 @@ double segment_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
       }
     }
   }
-  return (a0 + s * d1 - (b0 + t * d2)).norm();
+  return {s, t};
+}
+
+double segment_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
+                        const Eigen::Vector3d& b0, const Eigen::Vector3d& b1) {
+  const auto [s, t] = segment_closest_parameters(a0, a1, b0, b1);
+  return (a0 + s * (a1 - a0) - (b0 + t * (b1 - b0))).norm();
 }
 
 ConstraintReport evaluate_constraints(const geometry::Mechanism& m, const geometry::Pose& pose,
@@ -310,10 +326,16 @@ ConstraintReport evaluate_constraints(const geometry::Mechanism& m, const geomet
                                                   << m.actuated_count());
     double det = 0.0;
     if (det_j_from_points(m, pose, legs.data(), det)) {
-      // Not finite at a Type I singularity (sin Dtheta_i3 = 0): counted as violated.
+      // The margin is the double det J; the decision is certified: undecided, undefined (Type I)
+      // or of the other sign counts as violated.
       rep.det_j = det;
+      const DetJDecision d = decide_det_j(m, pose, set.det_j_decider);
+      const bool inside = d.decided() && d.sign == set.det_j_reference_sign;
       record(ConstraintKind::det_j_sign,
-             std::isfinite(det) ? set.det_j_reference_sign * det : -std::numeric_limits<double>::min(), -1);
+             inside ? std::max(set.det_j_reference_sign * det, std::numeric_limits<double>::min())
+                    : std::min(std::isfinite(det) ? set.det_j_reference_sign * det : 0.0,
+                               -std::numeric_limits<double>::min()),
+             -1);
     }
   }
   for (int k = 0; k < kConstraintKinds; ++k) {
@@ -341,6 +363,9 @@ ConstraintChecker::ConstraintChecker(const geometry::Mechanism& m, const Eigen::
   const double phi = need_phi ? standard_phi(Q) : 0.0;
   rotation_fails_ = set.enabled(ConstraintKind::rotation_sign) && !(phi > 0.0);
   if (set.enabled(ConstraintKind::singular_cylinder)) cylinder_radius_ = singular_cylinder_radius(m, set, phi);
+  if (set.enabled(ConstraintKind::det_j_sign)) {
+    det_j_ = set.det_j_decider ? set.det_j_decider(m) : interval_det_j_decider(m);
+  }
   for (std::size_t i = 0; i < n_; ++i) {
     const geometry::Leg& leg = m.legs[i];
     LegData& d = legs_[i];
@@ -411,10 +436,10 @@ bool ConstraintChecker::operator()(const Eigen::Vector3d& p, ConstraintKind* fir
     }
   }
   if (set.enabled(ConstraintKind::det_j_sign)) {
-    double det = 0.0;
-    if (det_j_from_points(m, geometry::Pose{p, Q_}, legs.data(), det) &&
-        !(std::isfinite(det) && set.det_j_reference_sign * det > 0.0)) {
-      return fail(ConstraintKind::det_j_sign);
+    if (all_actuated_solved(m, legs.data())) {
+      const DetJDecision d = det_j_(geometry::Pose{p, Q_});
+      if (d.status == DetJDecision::Status::undecided) ++undecided_det_j_;
+      if (!(d.decided() && d.sign == set.det_j_reference_sign)) return fail(ConstraintKind::det_j_sign);
     }
   }
   return true;

@@ -16,7 +16,10 @@
 ///   singular_cylinder (3.11) x^2 + y^2 < R^2, R^2 = b^2 + r^2 - 2 b r cos phi (3.9)      [m]
 ///   det_j_sign        (3.19)/(4.25) det J has the sign of a reference pose (ERRATA); margin
 ///                            = reference_sign * det J, det J = det(A) / det(B) with the A, B of
-///                            geometry/jacobians.hpp (equal to det of (2.29))
+///                            geometry/jacobians.hpp (equal to det of (2.29)); the decision is
+///                            certified (det_j_decision.hpp): a pose whose sign is undecided or
+///                            where det J is undefined counts as violated (never inside on the
+///                            sign of a rounding error; ConstraintChecker counts the undecided)
 ///                                                                         [(rad/m)^3 for case 1]
 /// The cone violation is decided as j_i . n_i < cos(beta_i) (no acos), the margin is
 /// beta_i - acos(j_i . n_i).
@@ -29,12 +32,15 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <utility>
 
 #include <Eigen/Core>
 
 #include "geometry/mechanism.hpp"
 #include "geometry/pose.hpp"
+#include "loci/det_j_decision.hpp"
 
 namespace pmloci::loci {
 
@@ -64,6 +70,9 @@ struct ConstraintSet {
   std::array<bool, kConstraintKinds> on{true, true, true, true, false, false, false};
   /// Sign (+1 or -1) det J must have when det_j_sign is on.
   double det_j_reference_sign = 1.0;
+  /// Certified decision of sign(det J) for det_j_sign (empty: interval_det_j_factory(); the CLI
+  /// passes the exact stage of geometry/exact).
+  DetJDeciderFactory det_j_decider;
   /// b and r of R in (3.9) [m]; 0 = from the mechanism (its equilateral family, else the mean
   /// |b_i| and the mean horizontal |p_i0|).
   double cylinder_b = 0.0, cylinder_r = 0.0;
@@ -131,6 +140,8 @@ class ConstraintChecker {
   /// True iff the pose (p [m], Q) satisfies every enabled constraint; the first violated one (in the
   /// order of satisfies_constraints()) in *first (ConstraintKind::none if satisfied).
   bool operator()(const Eigen::Vector3d& p, ConstraintKind* first = nullptr) const;
+  /// Poses at which det_j_sign was undecided (counted as violated) so far.
+  std::int64_t undecided_det_j() const { return undecided_det_j_; }
 
   static constexpr std::size_t kMaxLegs = 6;
 
@@ -149,17 +160,31 @@ class ConstraintChecker {
   bool need_points_ = false;
   bool rotation_fails_ = false;   ///< (3.10) violated (it depends on Q only)
   double cylinder_radius_ = 0.0;  ///< R of (3.9) at phi, if singular_cylinder is on [m]
+  DetJDecider det_j_;             ///< if det_j_sign is on
+  mutable std::int64_t undecided_det_j_ = 0;
 };
 
 /// R of (3.9) [m] for the set's b, r at rotation angle phi [rad].
 double singular_cylinder_radius(const geometry::Mechanism& m, const ConstraintSet& set, double phi);
 
-/// Sign (+1, -1, or 0 if unreachable or singular) of det J at `pose` (eq. (2.29)).
-double det_j_sign(const geometry::Mechanism& m, const geometry::Pose& pose);
+/// Certified sign of det J at `pose` (eq. (2.29)): +1 or -1 when decided, 0 if singular,
+/// undecided or undefined (unreachable, Type I). @param decider empty: interval_det_j_factory().
+double det_j_sign(const geometry::Mechanism& m, const geometry::Pose& pose,
+                  const DetJDeciderFactory& decider = {});
+/// The decision of `factory` (empty: interval_det_j_factory()) for mechanism m at `pose`.
+DetJDecision decide_det_j(const geometry::Mechanism& m, const geometry::Pose& pose,
+                          const DetJDeciderFactory& factory = {});
 
 /// Minimum distance [m] between the segments [a0, a1] and [b0, b1] (closest points of two
 /// segments, clamped parameters; degenerate segments allowed). The distance of (3.7).
 double segment_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
                         const Eigen::Vector3d& b0, const Eigen::Vector3d& b1);
+/// Parameters (s, t) in [0, 1]^2 of the closest points a0 + s (a1 - a0), b0 + t (b1 - b0) of the
+/// two segments (Ericson, Real-Time Collision Detection, 5.1.9); segment_distance() is their
+/// distance.
+std::pair<double, double> segment_closest_parameters(const Eigen::Vector3d& a0,
+                                                     const Eigen::Vector3d& a1,
+                                                     const Eigen::Vector3d& b0,
+                                                     const Eigen::Vector3d& b1);
 
 }  // namespace pmloci::loci

@@ -74,11 +74,23 @@ CoupledWorkspace coupled_workspace(const geometry::Mechanism& m, double x, doubl
     w.z_c = best;
   }
   if (o.det_j_sign) {
-    w.reference_det_sign = det_j_sign(m, pose(w.z_c, 0.0, 0.0));
+    // One certified decider for every pose (the checker is rebuilt at each orientation).
+    const DetJDecider base = o.constraints.det_j_decider ? o.constraints.det_j_decider(m)
+                                                         : interval_det_j_decider(m);
+    const DetJDecision ref = base(pose(w.z_c, 0.0, 0.0));
+    w.reference_status = ref.status;
+    w.reference_det_sign = ref.decided() ? ref.sign : 0.0;
     w.reference_singular = w.reference_det_sign == 0.0;
     if (!w.reference_singular) {
+      long long* undecided = &w.undecided_det_j;
+      const DetJDecider counted = [base, undecided](const geometry::Pose& p) {
+        const DetJDecision d = base(p);
+        if (d.status == DetJDecision::Status::undecided) ++*undecided;
+        return d;
+      };
       set.set(ConstraintKind::det_j_sign, true);
       set.det_j_reference_sign = w.reference_det_sign;
+      set.det_j_decider = [counted](const geometry::Mechanism&) { return counted; };
     }
   }
   w.empty = false;

@@ -41,6 +41,7 @@ struct CoupledOptions {
   double tolerance = 1e-4;        ///< bisection bracket width [rad]
   double z_f = 0.0;               ///< [m]; 0 = max(l_i1 + l_i5) (3.20)
   /// Apply det J sign (3.19)/(4.25) (the thesis does); the other constraints are always on.
+  /// Decided by constraints.det_j_decider (certified; empty = the interval filter).
   bool det_j_sign = true;
   /// Extra constraints (e.g. (3.10) and (3.11), off in the thesis's S4).
   ConstraintSet constraints = ConstraintSet::mechanical();
@@ -63,9 +64,14 @@ struct CoupledWorkspace {
   double z_c = 0.0;                     ///< S1 centre height [m]
   bool empty = true;                    ///< no feasible z at theta = 0
   double reference_det_sign = 0.0;      ///< sign of det J at (x, y, z_c, theta = 0, psi)
-  /// True if det J = 0 at the reference pose (e.g. psi = 0 with a parallel platform: the
-  /// singularity (3.10)); the det J sign constraint is then not applied.
+  /// The certified decision of sign(det J) at the reference pose (det_j_decision.hpp).
+  DetJDecision::Status reference_status = DetJDecision::Status::undecided;
+  /// True if det J = 0 at the reference pose, proven (e.g. psi = 0 with a parallel platform: the
+  /// singularity (3.10)), or its sign is undecided or undefined there; the det J sign constraint
+  /// is then not applied (reference_status says which).
   bool reference_singular = false;
+  /// Poses at which the sign of det J was undecided (counted as outside).
+  long long undecided_det_j = 0;
   /// Sections in increasing z (z_min = sections.front().z, z_max = sections.back().z) [m].
   std::vector<CoupledSection> sections;
   bool top_degenerate = false, bottom_degenerate = false;  ///< end planes reduced to a point

@@ -54,10 +54,14 @@ SweepEntry evaluate_design(const SweepSpec& spec, std::size_t index) {
         m, geometry::rotation_from_euler({e.phi_av, 0.0, 0.0}), spec.constraints, spec.ray);
     e.volume = w.volume;
     e.active_counts = w.active_counts;
+    e.emptiness = w.emptiness;
+    e.search_boxes = w.search_boxes;
   } else {
     const CoupledWorkspace w = coupled_workspace(m, 0.0, 0.0, e.phi_av, spec.coupled);
     e.volume = w.volume;
     e.active_counts = w.active_counts;
+    e.emptiness = w.empty ? EmptinessStatus::undecided : EmptinessStatus::not_empty;
+    e.det_j_reference = w.reference_status;
   }
   return e;
 }

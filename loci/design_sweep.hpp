@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "geometry/mechanism.hpp"
@@ -55,6 +56,14 @@ struct SweepEntry {
   double alpha1 = 0.0, alpha2 = 0.0, r = 0.0;  ///< [rad], [rad], [m]
   double phi_av = 0.0;   ///< (3.14) [rad]; NaN if undefined
   double volume = 0.0;   ///< V1 [m^3] or V2 [m rad^2]; 0 if empty or phi_av undefined
+  /// How emptiness was established: V1 as ConstantOrientationWorkspace::emptiness; V2 not_empty,
+  /// or undecided when the z grid of S1 has no feasible node (not a proof); undecided if phi_av
+  /// is undefined (nothing computed).
+  EmptinessStatus emptiness = EmptinessStatus::undecided;
+  std::int64_t search_boxes = 0;  ///< V1: boxes of the certified search (0: the S3 grid sufficed)
+  /// V2: the certified decision of sign(det J) at the reference pose (decided: the condition is
+  /// applied unless the sign is 0).
+  DetJDecision::Status det_j_reference = DetJDecision::Status::undecided;
   bool computed = false; ///< false if the sweep was cancelled before this point
   /// Boundary points per active constraint (index: ConstraintKind).
   std::array<int, kConstraintKinds + 1> active_counts{};

@@ -66,6 +66,7 @@ struct Type2Predicate::Impl {
   mutable std::vector<LineBasisLeg<Q>> legs_exact;
   std::vector<double> l1, l5;
   std::vector<int> order_sign;
+  std::vector<std::vector<Joint>> actuated;
 
   /// @param with_exact_legs convert the legs to rationals now (else ensure_exact() does).
   static std::shared_ptr<Impl> make(const Mechanism& m, bool with_exact_legs) {
@@ -81,6 +82,7 @@ struct Type2Predicate::Impl {
       impl->l1.push_back(leg.l1);
       impl->l5.push_back(leg.l5);
       impl->order_sign.push_back(detail::pencil_order_sign(leg));
+      impl->actuated.push_back(leg.actuated);
     }
     return impl;
   }
@@ -130,9 +132,13 @@ struct Type2Predicate::Impl {
     return Type2Decision{s == 0, s, DecidedBy::exact};
   }
 
-  std::optional<Type2Decision> sign_det_A(const Pose& pose, const Mechanism* m) const {
+  /// @param leg_signs the signs of each leg's (q1, q2, rho^2) (see leg_quantities()), if not null.
+  std::optional<Type2Decision> sign_det_A(const Pose& pose, const Mechanism* m,
+                                          std::vector<std::array<int, 3>>* leg_signs = nullptr) const {
     const std::size_t n = legs_interval.size();
-    std::vector<std::array<int, 3>> signs(n);
+    std::vector<std::array<int, 3>> local(n);
+    std::vector<std::array<int, 3>>& signs = leg_signs != nullptr ? *leg_signs : local;
+    signs.assign(n, {});
     bool decided = true;
     {
       CGAL::Protect_FPU_rounding<true> guard;
@@ -182,6 +188,21 @@ Type2Decision Type2Predicate::is_type2_singular(const Pose& pose) const {
 
 std::optional<Type2Decision> Type2Predicate::sign_det_A(const Pose& pose) const {
   return impl_->sign_det_A(pose, nullptr);
+}
+
+std::optional<Type2Decision> Type2Predicate::sign_det_J(const Pose& pose) const {
+  std::vector<std::array<int, 3>> leg_signs;
+  std::optional<Type2Decision> d = impl_->sign_det_A(pose, nullptr, &leg_signs);
+  if (!d) return std::nullopt;
+  for (std::size_t i = 0; i < leg_signs.size(); ++i) {
+    for (const Joint j : impl_->actuated[i]) {
+      if (j == Joint::theta1) continue;
+      if (leg_signs[i][0] == 0 || leg_signs[i][1] == 0) return std::nullopt;  // sin Dth3 = 0
+      if (j == Joint::theta2) d->sign = -d->sign;
+    }
+  }
+  d->singular = d->sign == 0;
+  return d;
 }
 
 Type2Decision is_type2_singular(const Mechanism& m, const Pose& pose) {

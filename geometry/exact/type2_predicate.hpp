@@ -68,6 +68,12 @@ class Type2Predicate {
   /// above P_i0 (rho_i = 0), where A is not defined.
   std::optional<Type2Decision> sign_det_A(const Pose& pose) const;
 
+  /// Exact sign of det J = det(A) / det(B) (eq. (2.29)) at the double pose: sign_det_A() times
+  /// (-1) per actuated theta2 (b = -l5 sin Delta theta_i3; the other b_j are > 0). std::nullopt
+  /// where det J is not defined: as sign_det_A(), and where sin Delta theta_i3 = 0 for a leg
+  /// with theta2, theta3 or delta_theta3 actuated (Type I, det B = 0).
+  std::optional<Type2Decision> sign_det_J(const Pose& pose) const;
+
   /// The interval filter alone: the sign of det(basis) if the enclosure excludes 0.
   std::optional<int> filtered_sign_det_basis(const Pose& pose) const;
   /// The exact stage alone: the sign of det(basis) by exact rational evaluation.

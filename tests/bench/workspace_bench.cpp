@@ -89,6 +89,36 @@ void BM_SweepV1_40x40(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepV1_40x40)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
+/// The README figure's sweep (357 designs, alpha1 = 5..85 deg, r = 1.5 b..3 b) on 2 threads,
+/// with the certified search of empty centre grids (1) and with its budget cut to one box (0),
+/// which is the grid-only search of S3: the cost of certifying "empty". Counters: designs found
+/// by the search, proven empty, undecided.
+void BM_SweepV1_Figure357(benchmark::State& state) {
+  l::SweepSpec s;
+  s.base = load("optimum_1_constant_orientation_table_3_2");
+  const double b = s.base.family->b;
+  for (int k = 0; k < 17; ++k) s.alpha1.push_back((5 + 5 * k) * kDeg);
+  s.alpha2 = {0.0};
+  for (int k = 0; k < 21; ++k) s.r.push_back(1.5 * b + 1.5 * b * k / 20);
+  if (state.range(0) == 0) s.ray.search.max_boxes = 1;
+  l::ParallelOptions o;
+  o.threads = 2;
+  int found = 0, empty = 0, undecided = 0;
+  for (auto _ : state) {
+    const l::SweepResult r = l::evaluate_sweep(s, 0, l::sweep_size(s), o);
+    found = empty = undecided = 0;
+    for (const l::SweepEntry& e : r.entries) {
+      found += e.emptiness == l::EmptinessStatus::not_empty && e.search_boxes > 0;
+      empty += e.emptiness == l::EmptinessStatus::proven_empty;
+      undecided += e.emptiness == l::EmptinessStatus::undecided;
+    }
+  }
+  state.counters["found_by_search"] = found;
+  state.counters["proven_empty"] = empty;
+  state.counters["undecided"] = undecided;
+}
+BENCHMARK(BM_SweepV1_Figure357)->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();

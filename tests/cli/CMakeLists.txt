@@ -1,6 +1,6 @@
 # Tests of the pmloci command-line tool: run the executable, check exit codes, messages and
 # outputs; the library (pmloci::geometry) is the oracle for the numbers.
-add_executable(pmloci_cli_tests cli_test.cpp)
+add_executable(pmloci_cli_tests cli_test.cpp units_cli_test.cpp)
 target_link_libraries(pmloci_cli_tests PRIVATE
   pmloci::geometry pmloci::loci nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
 target_compile_definitions(pmloci_cli_tests PRIVATE

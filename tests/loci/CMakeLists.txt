@@ -1,4 +1,4 @@
-add_executable(pmloci_loci_tests type2_locus_test.cpp shell_workspace_test.cpp dexterity_map_test.cpp constraints_test.cpp constrained_workspace_test.cpp coupled_workspace_test.cpp design_sweep_test.cpp
+add_executable(pmloci_loci_tests type2_locus_test.cpp shell_workspace_test.cpp dexterity_map_test.cpp constraints_test.cpp constrained_workspace_test.cpp coupled_workspace_test.cpp design_sweep_test.cpp feasible_search_test.cpp det_j_decision_test.cpp
   locus_surfaces_test.cpp)
 target_link_libraries(pmloci_loci_tests PRIVATE pmloci::loci PkgConfig::GMPXX GTest::gtest_main pmloci_warnings)
 target_compile_definitions(pmloci_loci_tests PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")

@@ -144,3 +144,66 @@ TEST(CoupledWorkspace, BadOptionsNameTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CoupledWorkspace, DetJConditionAtAParallelReferenceIsDecidedAlikeForEveryR) {
+  // alpha1 = 0 gives psi_av = 0: at the reference pose (theta = 0, psi = 0) the platform is
+  // parallel with phi = 0, where det J vanishes identically in x, y, z ((4.20), the factor
+  // sin phi). The double det J there is exactly 0 for some r and rounding noise (~1e-26) for
+  // others; the certified decision must treat every r alike: the sign is never taken from the
+  // noise, the det J condition is dropped, and V2 equals V2 without it (oracle: the run with
+  // det_j_sign off, the README's 0.110-0.177 m rad^2 for r = 210-240 mm).
+  const g::Mechanism base = load("optimum_2_coupled_table_3_2");
+  l::SweepSpec spec;
+  spec.base = base;
+  for (int k = 0; k <= 13; ++k) {
+    const double r = 0.210 + 0.010 * k;
+    const g::Mechanism m = l::design_mechanism(spec, 0.0, base.family->alpha2, r);
+    const double psi = l::phi_average(m.family->b, r, 0.0);
+    ASSERT_EQ(psi, 0.0);
+    l::CoupledOptions with, without;
+    without.det_j_sign = false;
+    const l::CoupledWorkspace a = l::coupled_workspace(m, 0, 0, psi, with);
+    const l::CoupledWorkspace b = l::coupled_workspace(m, 0, 0, psi, without);
+    SCOPED_TRACE(::testing::Message() << "r = " << r << " m: V2 " << a.volume << " / " << b.volume
+                                      << ", reference " << l::to_string(a.reference_status));
+    EXPECT_TRUE(a.reference_singular);
+    EXPECT_NE(a.reference_status, l::DetJDecision::Status::decided);  // the filter cannot tell
+    EXPECT_EQ(a.volume, b.volume);
+    if (r < 0.2405) {
+      EXPECT_GT(a.volume, 0.10);
+      EXPECT_LT(a.volume, 0.19);
+    }
+  }
+}
+
+TEST(CoupledWorkspace, DetJConditionUsesTheCertifiedDeciderItIsGiven) {
+  // A decider that is never sure makes every pose with the condition on "outside" except the
+  // reference, which is itself undecided: the condition is dropped, V2 as without it. A decider
+  // that always answers the reference's sign reproduces V2 without the condition as well.
+  const g::Mechanism m = load("optimum_2_coupled_table_3_2");
+  const double psi = psi_av(m);
+  l::CoupledOptions none, always, plain;
+  plain.det_j_sign = false;
+  none.constraints.det_j_decider = [](const g::Mechanism&) {
+    return [](const g::Pose&) { return l::DetJDecision{l::DetJDecision::Status::undecided, 0}; };
+  };
+  always.constraints.det_j_decider = [](const g::Mechanism&) {
+    return [](const g::Pose&) { return l::DetJDecision{l::DetJDecision::Status::decided, 1}; };
+  };
+  const l::CoupledWorkspace a = l::coupled_workspace(m, 0, 0, psi, none);
+  const l::CoupledWorkspace b = l::coupled_workspace(m, 0, 0, psi, always);
+  const l::CoupledWorkspace c = l::coupled_workspace(m, 0, 0, psi, plain);
+  EXPECT_EQ(a.reference_status, l::DetJDecision::Status::undecided);
+  EXPECT_EQ(a.volume, c.volume);
+  EXPECT_EQ(b.reference_status, l::DetJDecision::Status::decided);
+  EXPECT_EQ(b.volume, c.volume);
+  // The default (interval) decider decides the second optimum's reference and every sampled pose
+  // but a few next to the locus.
+  const l::CoupledWorkspace d = l::coupled_workspace(m, 0, 0, psi);
+  EXPECT_EQ(d.reference_status, l::DetJDecision::Status::decided);
+  EXPECT_LT(d.undecided_det_j, d.evaluations / 1000 + 1);
+}
+
+}  // namespace

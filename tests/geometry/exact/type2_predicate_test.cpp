@@ -177,6 +177,30 @@ TEST(Type2Predicate, SignOfDetAFollowsTheLegFactors) {
   }
 }
 
+TEST(Type2Predicate, SignOfDetJIsTheDoubleDetJAwayFromTheLoci) {
+  // Oracle: det J of jacobians.hpp (J = -B^{-1} A, eq. (2.29)) at 200 random reachable poses of
+  // six actuations (seed 78), far from its zero set, against sign_det_A() times the signs of the
+  // b_j (theta2: -l5 sin Dth3 < 0); the leg orders {theta3, theta2} and {delta_theta3, theta3}
+  // flip the relation to det(basis).
+  for (const std::vector<Joint>& actuation :
+       std::vector<std::vector<Joint>>{{Joint::theta2, Joint::theta3}, {Joint::theta3, Joint::theta2},
+                                       {Joint::theta1, Joint::delta_theta3}, {Joint::delta_theta3, Joint::theta1},
+                                       {Joint::theta2, Joint::delta_theta3}, {Joint::delta_theta3, Joint::theta3}}) {
+    const Mechanism m = test::asymmetric_mechanism(actuation);
+    const Type2Predicate predicate(m);
+    for (const Pose& pose : test::random_reachable_poses(m, 78, 200)) {
+      const Jacobians j = jacobians(m, solve_ik(m, pose));
+      const std::optional<Type2Decision> d = predicate.sign_det_J(pose);
+      ASSERT_TRUE(d);
+      EXPECT_EQ(d->sign, sign(j.det_J)) << to_string(actuation[0]) << "," << to_string(actuation[1]) << " seed 78";
+    }
+  }
+  // Undefined at the Type I boundary (stretched leg) and where a leg cannot close.
+  const Mechanism m = prototype();
+  const Pose far{Eigen::Vector3d(0, 0, 5.0), Eigen::Matrix3d::Identity()};
+  EXPECT_FALSE(Type2Predicate(m).sign_det_J(far));
+}
+
 TEST(Type2Predicate, TypeIBoundaryZeroesDetAButNotTheBasis) {
   // Leg 1 stretched (M_1 = l1 + l5 = 75/64 m, exactly: s_1 = (45, 0, 60) / 64): det A = 0,
   // decided exactly; det(basis) does not vanish.
