@@ -5,6 +5,8 @@ add_library(pmloci_cli STATIC
   app.cpp
   common.cpp
   output_files.cpp
+  certified_det_j.cpp
+  defaults.cpp
   ik_command.cpp
   jacobian_command.cpp
   fk_command.cpp
