@@ -204,11 +204,6 @@ std::vector<double> parse_number_list(const std::string& text, std::size_t count
   return values;
 }
 
-Eigen::Matrix3d rotation_from_angles(const g::EulerAngles& angles, EulerConvention euler) {
-  return euler == EulerConvention::modified ? g::rotation_from_modified_euler(angles)
-                                            : g::rotation_from_euler(angles);
-}
-
 PoseInput pose_from_values(const std::array<double, 6>& values, const g::Units& units,
                            EulerConvention euler) {
   PoseInput input;
@@ -219,16 +214,6 @@ PoseInput pose_from_values(const std::array<double, 6>& values, const g::Units& 
                               in_angle(values[5], units)};
   input.pose = g::Pose{p, rotation_from_angles(angles, euler)};
   return input;
-}
-
-std::array<double, 6> values_from_pose(const g::Pose& pose, const g::Units& units,
-                                       EulerConvention euler) {
-  const g::EulerAngles e = euler == EulerConvention::modified
-                               ? g::modified_euler_from_rotation(pose.Q).angles
-                               : g::euler_from_rotation(pose.Q).angles;
-  return {out_length(pose.p.x(), units), out_length(pose.p.y(), units),
-          out_length(pose.p.z(), units), out_angle(e.phi, units),
-          out_angle(e.theta, units),     out_angle(e.psi, units)};
 }
 
 PoseInput parse_pose(const std::string& text, const std::string& option, const g::Units& units,
@@ -343,75 +328,9 @@ std::vector<PoseInput> poses_from_options(const std::string& pose_text,
                     " or --poses FILE.csv");
 }
 
-double out_length(double metres, const g::Units& units) {
-  return metres / g::metres_per(units.length);
-}
-double out_angle(double radians, const g::Units& units) {
-  return radians / g::radians_per(units.angle);
-}
-double in_length(double value, const g::Units& units) {
-  return value * g::metres_per(units.length);
-}
-double in_angle(double value, const g::Units& units) { return value * g::radians_per(units.angle); }
-
-std::string length_name(const g::Units& units) { return g::to_string(units.length); }
-std::string angle_name(const g::Units& units) { return g::to_string(units.angle); }
-
-std::string unit_power(const std::string& unit, int power) {
-  if (power == 0) return "1";
-  if (power == 1) return unit;
-  return unit + "^" + std::to_string(power);
-}
-
-std::string joint_label(int leg, g::Joint joint) {
-  const std::string i = std::to_string(leg + 1);
-  switch (joint) {
-    case g::Joint::theta1:
-      return "theta_" + i + "1";
-    case g::Joint::theta2:
-      return "theta_" + i + "2";
-    case g::Joint::theta3:
-      return "theta_" + i + "3";
-    case g::Joint::delta_theta3:
-      return "dtheta_" + i + "3";
-  }
-  return "?";
-}
-
-std::vector<std::string> actuated_labels(const g::Mechanism& m) {
-  std::vector<std::string> labels;
-  for (const g::ActuatedJoint& a : g::actuated_joints(m)) {
-    labels.push_back(joint_label(a.leg, a.joint));
-  }
-  return labels;
-}
-
-std::string euler_description(EulerConvention euler) {
-  return euler == EulerConvention::modified ? "modified (3.17) Q = Rz(phi) Ry(theta) Rz(psi - phi)"
-                                            : "standard (1.1) Q = Rz(phi) Rx(theta) Ry(psi)";
-}
-
-std::string euler_name(EulerConvention euler) {
-  return euler == EulerConvention::modified ? "modified" : "standard";
-}
-
 Json json_header(const std::string& command, const Context& context) {
-  Json j;
-  j["pmloci_version"] = PMLOCI_VERSION;
-  j["command"] = command;
-  j["mechanism"] = {{"path", context.mechanism_path},
-                    {"name", context.mechanism.name},
-                    {"source", context.mechanism.source}};
-  j["units"] = {{"length", length_name(context.units)}, {"angle", angle_name(context.units)}};
-  j["euler"] = euler_description(context.euler);
-  j["actuated_joints"] = actuated_labels(context.mechanism);
-  return j;
-}
-
-Json pose_json(const std::array<double, 6>& values) {
-  Json j;
-  for (std::size_t k = 0; k < 6; ++k) j[kPoseColumns[k]] = values[k];
-  return j;
+  return report::json_header(command, context.mechanism_path, context.mechanism, context.units,
+                             context.euler);
 }
 
 std::vector<std::string> pose_csv_columns(const g::Units& units) {
@@ -512,24 +431,6 @@ void write_output(const Context& context, const std::string& text) {
   write_file_atomically(context.output, text);
 }
 
-std::string ik_reason(const g::InverseKinematics& ik) {
-  if (ik.reachable || ik.failed_leg < 0 ||
-      static_cast<std::size_t>(ik.failed_leg) >= ik.legs.size()) {
-    return g::to_string(g::LegStatus::ok);
-  }
-  return g::to_string(ik.legs[static_cast<std::size_t>(ik.failed_leg)].status);
-}
-
-void add_reachability(Json& j, const g::InverseKinematics& ik) {
-  j["reachable"] = ik.reachable;
-  if (ik.reachable || ik.failed_leg < 0) {
-    j["failed_leg"] = nullptr;
-  } else {
-    j["failed_leg"] = ik.failed_leg + 1;
-  }
-  j["reason"] = ik_reason(ik);
-}
-
 std::vector<std::string> reachability_csv(const g::InverseKinematics& ik) {
   const bool failed = !ik.reachable && ik.failed_leg >= 0;
   return {ik.reachable ? "true" : "false", failed ? std::to_string(ik.failed_leg + 1) : "",
@@ -553,44 +454,6 @@ void add_mechanism_argument(CLI::App& app, std::string& path, bool required) {
                                 "Mechanism description file (JSON, format in data/README.md; "
                                 "lengths and angles in the units the file declares)");
   if (required) option->required();
-}
-
-int direction_length_exponent(g::Joint joint) {
-  return joint == g::Joint::theta1 || joint == g::Joint::delta_theta3 ? 1 : 0;
-}
-
-namespace {
-int sum_of_exponents(const std::vector<g::ActuatedJoint>& rows) {
-  int sum = 0;
-  for (const g::ActuatedJoint& a : rows) sum += direction_length_exponent(a.joint);
-  return sum;
-}
-}  // namespace
-
-double det_A_factor(const std::vector<g::ActuatedJoint>& rows, const g::Units& units) {
-  const double mpl = g::metres_per(units.length);
-  return std::pow(mpl, -(sum_of_exponents(rows) + 3));
-}
-
-double det_B_factor(const std::vector<g::ActuatedJoint>& rows, const g::Units& units) {
-  const double mpl = g::metres_per(units.length);
-  return std::pow(mpl, -(sum_of_exponents(rows) + static_cast<int>(rows.size())));
-}
-
-double det_J_factor(const g::Units& units) {
-  return std::pow(g::metres_per(units.length) / g::radians_per(units.angle), 3);
-}
-
-std::string det_A_unit(const std::vector<g::ActuatedJoint>& rows, const g::Units& units) {
-  return unit_power(length_name(units), sum_of_exponents(rows) + 3);
-}
-
-std::string det_B_unit(const std::vector<g::ActuatedJoint>& rows, const g::Units& units) {
-  return unit_power(length_name(units), sum_of_exponents(rows) + static_cast<int>(rows.size()));
-}
-
-std::string det_J_unit(const g::Units& units) {
-  return "(" + angle_name(units) + "/" + length_name(units) + ")^3";
 }
 
 double characteristic_length(const std::string& option_text, const Context& context) {

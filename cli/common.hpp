@@ -18,6 +18,7 @@
 #include "geometry/mechanism.hpp"
 #include "geometry/pose.hpp"
 #include "geometry/units.hpp"
+#include "report/output_conventions.hpp"
 
 namespace pmloci::cli {
 
@@ -47,11 +48,31 @@ CliError usage_error(const std::string& message);
 /// Runtime failure (exit code 1).
 CliError runtime_failure(const std::string& message);
 
-/// Euler-angle convention of poses on the command line and in outputs.
-enum class EulerConvention {
-  standard,  ///< eq. (1.1): Q = Rz(phi) Rx(theta) Ry(psi)
-  modified,  ///< eq. (3.17): Q = Rz(phi) Ry(theta) Rz(psi - phi)
-};
+/// The output conventions shared with the library's report (report/output_conventions.hpp).
+using report::actuated_labels;
+using report::add_reachability;
+using report::angle_name;
+using report::det_A_factor;
+using report::det_A_unit;
+using report::det_B_factor;
+using report::det_B_unit;
+using report::det_J_factor;
+using report::det_J_unit;
+using report::direction_length_exponent;
+using report::euler_description;
+using report::euler_name;
+using report::EulerConvention;
+using report::ik_reason;
+using report::in_angle;
+using report::in_length;
+using report::joint_label;
+using report::length_name;
+using report::out_angle;
+using report::out_length;
+using report::pose_json;
+using report::rotation_from_angles;
+using report::unit_power;
+using report::values_from_pose;
 
 /// Output format of the results.
 enum class OutputFormat { json, csv };
@@ -111,9 +132,6 @@ struct PoseInput {
   geometry::Pose pose;
 };
 
-/// Rotation of three Euler angles [rad] in `euler`.
-Eigen::Matrix3d rotation_from_angles(const geometry::EulerAngles& angles, EulerConvention euler);
-
 /// An --orientation option: the three numbers as given (angle unit) and the angles [rad].
 struct OrientationInput {
   std::array<double, 3> given{};
@@ -127,10 +145,6 @@ OrientationInput parse_orientation(const std::string& text, const std::string& o
 /// Pose from six numbers x, y, z [length unit], phi, theta, psi [angle unit, convention `euler`].
 PoseInput pose_from_values(const std::array<double, 6>& values, const geometry::Units& units,
                            EulerConvention euler);
-
-/// The six numbers x, y, z [length unit], phi, theta, psi [angle unit] of `pose` in `euler`.
-std::array<double, 6> values_from_pose(const geometry::Pose& pose, const geometry::Units& units,
-                                       EulerConvention euler);
 
 /// Parses --pose "x,y,z,phi,theta,psi". @throws CliError (exit 2) naming --pose.
 PoseInput parse_pose(const std::string& text, const std::string& option,
@@ -148,38 +162,9 @@ std::vector<PoseInput> read_poses_csv(const std::string& path, const geometry::U
 std::vector<PoseInput> poses_from_options(const std::string& pose_text,
                                           const std::string& poses_file, const Context& context);
 
-/// Length [m] -> length unit of `units`.
-double out_length(double metres, const geometry::Units& units);
-/// Angle [rad] -> angle unit of `units`.
-double out_angle(double radians, const geometry::Units& units);
-/// Length in the length unit of `units` -> [m].
-double in_length(double value, const geometry::Units& units);
-/// Angle in the angle unit of `units` -> [rad].
-double in_angle(double value, const geometry::Units& units);
-
-/// "mm", "m", "deg" or "rad" of `units`.
-std::string length_name(const geometry::Units& units);
-std::string angle_name(const geometry::Units& units);
-/// Unit name raised to a power: "1" for 0, "mm" for 1, "mm^3" otherwise.
-std::string unit_power(const std::string& unit, int power);
-
-/// Joint label of the thesis, leg 1-based: "theta_12" (leg 1, theta2), "dtheta_13" (leg 1,
-/// delta_theta3). @param leg leg index, 0-based.
-std::string joint_label(int leg, geometry::Joint joint);
-/// Labels of the actuated joints of `m` in the order of actuated_joints().
-std::vector<std::string> actuated_labels(const geometry::Mechanism& m);
-
-/// Description of the Euler convention written into every JSON output.
-std::string euler_description(EulerConvention euler);
-/// Name of the convention: "standard" or "modified".
-std::string euler_name(EulerConvention euler);
-
 /// {"units": {"length": ..., "angle": ...}, "euler": ...} fields plus the mechanism block,
 /// written at the top of every JSON output of subcommand `command`.
 Json json_header(const std::string& command, const Context& context);
-
-/// The pose as a JSON object {x, y, z, phi, theta, psi}.
-Json pose_json(const std::array<double, 6>& values);
 
 /// The six pose column headers with units: "x[mm]", ..., "psi[deg]".
 std::vector<std::string> pose_csv_columns(const geometry::Units& units);
@@ -202,13 +187,6 @@ void check_output_path(const std::string& path, const std::string& option);
 /// @throws CliError (exit 1).
 void write_output(const Context& context, const std::string& text);
 
-/// Status text of the failing leg of an IK solution ("ok" if reachable).
-std::string ik_reason(const geometry::InverseKinematics& ik);
-
-/// Sets "reachable", "failed_leg" (1-based leg number, null if reachable) and "reason" (the
-/// failing leg's LegStatus: "ok", "too_short", "too_long", "above_base") in `j`.
-void add_reachability(Json& j, const geometry::InverseKinematics& ik);
-
 /// The CSV fields reachable, failed_leg, reason (see add_reachability()).
 std::vector<std::string> reachability_csv(const geometry::InverseKinematics& ik);
 
@@ -217,22 +195,6 @@ void add_pose_options(CLI::App& app, std::string& pose, std::string& poses_file)
 
 /// Adds the positional mechanism file argument to `app`.
 void add_mechanism_argument(CLI::App& app, std::string& path, bool required);
-
-/// Exponent of the length unit in the direction w of the line of `joint` (jacobians.hpp): 1 for
-/// theta1 (w = u_i) and delta_theta3 (w = s_i), 0 for theta2 and theta3 (unit vectors). Row k of
-/// A then has the length dimension e in its direction and e + 1 in its moment, and B_k has e + 1.
-int direction_length_exponent(geometry::Joint joint);
-
-/// Factors that convert the determinants of jacobians() (SI units) into `units`.
-double det_A_factor(const std::vector<geometry::ActuatedJoint>& rows, const geometry::Units& units);
-double det_B_factor(const std::vector<geometry::ActuatedJoint>& rows, const geometry::Units& units);
-double det_J_factor(const geometry::Units& units);
-/// Unit names of the determinants, e.g. "mm^3", "mm^6", "(deg/mm)^3".
-std::string det_A_unit(const std::vector<geometry::ActuatedJoint>& rows,
-                       const geometry::Units& units);
-std::string det_B_unit(const std::vector<geometry::ActuatedJoint>& rows,
-                       const geometry::Units& units);
-std::string det_J_unit(const geometry::Units& units);
 
 /// The characteristic length [m]: --characteristic-length `option_text` (in the length unit) if
 /// given (not empty), else the mechanism's. @throws CliError (exit 2) unless finite and > 0.

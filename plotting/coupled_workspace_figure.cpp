@@ -234,8 +234,8 @@ CoupledWorkspaceFigure plot_coupled_workspace(const loci::CoupledWorkspace& w,
   }
   detail::write_text_file(fig.data, data.str());
 
-  const std::string xlabel = "X = theta cos(phi) [" + ang + "]";
-  const std::string ylabel = "Y = theta sin(phi) [" + ang + "]";
+  const std::string xlabel = "X = θ cos(φ) [" + ang + "]";
+  const std::string ylabel = "Y = θ sin(φ) [" + ang + "]";
   const std::string subtitle =
       "(x, y, psi) = (" + short_number(1e3 * w.x) + " mm, " + short_number(1e3 * w.y) + " mm, " +
       short_number(angle_scale * w.psi) + " " + ang + "),  V2 (3.21) = " + short_number(w.volume) +

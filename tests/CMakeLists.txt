@@ -17,6 +17,7 @@ add_subdirectory(plotting)
 add_subdirectory(stiffness)
 if(PMLOCI_BUILD_SYMBOLIC)
   add_subdirectory(symbolic)
+  add_subdirectory(report)
 endif()
 
 if(PMLOCI_BUILD_CLI)

@@ -20,15 +20,21 @@ target_compile_definitions(pmloci_export_cli_tests PRIVATE
 add_dependencies(pmloci_export_cli_tests pmloci)
 gtest_discover_tests(pmloci_export_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
 
-# pmloci analyze with its figures and report; compiles the report writer for its link checker.
-add_executable(pmloci_analyze_cli_tests analyze_cli_test.cpp ${PROJECT_SOURCE_DIR}/cli/report.cpp)
+# pmloci analyze with its figures and report; links the report library for its link checker.
+add_executable(pmloci_analyze_cli_tests analyze_cli_test.cpp)
 target_link_libraries(pmloci_analyze_cli_tests PRIVATE
-  pmloci::geometry pmloci::loci nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
+  pmloci::report nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
 target_compile_definitions(pmloci_analyze_cli_tests PRIVATE
   PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>"
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 add_dependencies(pmloci_analyze_cli_tests pmloci)
-gtest_discover_tests(pmloci_analyze_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+gtest_discover_tests(pmloci_analyze_cli_tests TEST_PREFIX "cli." TEST_FILTER "-*.Kills*"
+  PROPERTIES LABELS "cli")
+# Kills at random moments (about 45 s: eight full runs of the report).
+add_test(NAME cli.AnalyzeCli.KillsLeaveThePreviousOrTheCompleteNewContent
+         COMMAND pmloci_analyze_cli_tests --gtest_filter=AnalyzeCli.Kills*)
+set_tests_properties(cli.AnalyzeCli.KillsLeaveThePreviousOrTheCompleteNewContent PROPERTIES
+  LABELS "cli;slow" TIMEOUT 600)
 add_executable(pmloci_workspace_cli_tests workspace_cli_test.cpp)
 target_link_libraries(pmloci_workspace_cli_tests PRIVATE pmloci::loci nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
 target_compile_definitions(pmloci_workspace_cli_tests PRIVATE PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>" PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")

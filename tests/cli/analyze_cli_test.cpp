@@ -3,7 +3,17 @@
 // library is the oracle for the numbers.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
+#include <random>
+#include <thread>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -121,7 +131,7 @@ TEST_F(AnalyzeOutput, CoupledWorkspaceFigureIsLinked) {
   char v2[64];
   std::snprintf(v2, sizeof v2, "V2 (3.21) = %.4g m rad^2", w.volume);
   EXPECT_NE(svg.find(v2), std::string::npos) << v2;
-  EXPECT_EQ(pt::count_of(svg, "X = theta cos(phi) [deg]"), 2u);
+  EXPECT_EQ(pt::count_of(svg, "X = θ cos(φ) [deg]"), 2u);
 }
 
 // Oracle: the report's own links and the directory listing: every href/src resolves inside
@@ -135,8 +145,9 @@ TEST_F(AnalyzeOutput, ReportLinksEverything) {
   EXPECT_EQ(pt::xml_nesting_error(html.substr(html.find("<html"))), "");
   std::set<std::string> linked;
   for (const std::string& l : pmloci::cli::html_links(html)) linked.insert(l);
-  for (const auto& e : fs::directory_iterator(out())) {
-    const std::string name = e.path().filename().string();
+  for (const auto& e : fs::recursive_directory_iterator(out())) {
+    if (!e.is_regular_file()) continue;
+    const std::string name = fs::relative(e.path(), out()).string();
     if (name == "index.html") continue;
     EXPECT_EQ(linked.count(name), 1u) << name << " is not linked from index.html";
   }
@@ -201,6 +212,187 @@ TEST(AnalyzeCli, NoFiguresWritesAnalysisOnly) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir / "o")) names.push_back(e.path().filename());
   EXPECT_EQ(names, std::vector<std::string>{"analysis.json"});
+}
+
+// --- robustness: skipped figures, kills, concurrent runs, full file system ------------------
+
+/// The names in `dir` (not recursive).
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename());
+  return names;
+}
+
+// Item: a small workspace (optimum 1 at (45, 20, 45) deg) once made gnuplot fail and the whole
+// report with it. A figure that cannot be drawn is skipped with a note; the report is complete.
+// Oracle: the report's own links and its notes in analysis.json.
+TEST(AnalyzeCli, SmallWorkspaceSkipsWhatCannotBeDrawn) {
+  TempDir dir;
+  const fs::path out = dir / "out";
+  const RunResult r = run_cli(
+      {"analyze", PMLOCI_DATA_DIR "/mechanisms/optimum_1_constant_orientation_table_3_2.json",
+       "--orientation", "45,20,45", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_TRUE(pmloci::cli::broken_links((out / "index.html").string()).empty());
+  const json j = json::parse(pt::read_file((out / "analysis.json").string()));
+  ASSERT_TRUE(j.contains("notes"));
+  const std::string html = pt::read_file((out / "index.html").string());
+  for (const auto& note : j["notes"]) {
+    EXPECT_NE(html.find(pmloci::cli::html_escape(note.get<std::string>())), std::string::npos)
+        << note;
+  }
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"out"}));
+}
+
+/// Starts `pmloci args...` with stdout and stderr to /dev/null; returns its pid.
+pid_t spawn_cli(const std::vector<std::string>& args) {
+  std::vector<std::string> all = {PMLOCI_CLI_PATH};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+/// The orientation (phi of the first listed orientation) of the analysis in DIR.
+double listed_phi(const fs::path& dir) {
+  const json j = json::parse(pt::read_file((dir / "analysis.json").string()));
+  return j["inputs"]["orientations"][0]["phi"].get<double>();
+}
+
+/// Every file of a complete report of DIR: analysis.json, index.html and everything it links.
+void expect_complete(const fs::path& dir, const std::string& what) {
+  ASSERT_TRUE(fs::is_regular_file(dir / "analysis.json")) << what;
+  ASSERT_TRUE(fs::is_regular_file(dir / "index.html")) << what;
+  EXPECT_TRUE(pmloci::cli::broken_links((dir / "index.html").string()).empty()) << what;
+}
+
+// Item: a kill at any moment leaves DIR either the previous content or the complete new one,
+// never partial or mixed; SIGINT and SIGTERM leave no staging directory; a SIGKILL's leftovers
+// are removed by the next run. Oracle: the previous DIR (a copy of the file list and of its
+// analysis.json) and a complete run of the new request.
+TEST(AnalyzeCli, KillsLeaveThePreviousOrTheCompleteNewContent) {
+  TempDir dir;
+  const fs::path out = dir / "out";
+  // The previous content: the default run; the new request: another orientation.
+  const RunResult previous = run_cli({"analyze", "--out", out.string()});
+  ASSERT_EQ(previous.exit_code, 0) << describe(previous);
+  const std::set<std::string> previous_names = names_in(out);
+  const std::string previous_json = pt::read_file((out / "analysis.json").string());
+  const std::vector<std::string> request = {"analyze", "--out", out.string(), "--orientation",
+                                            "5,5,5"};
+  const auto start = std::chrono::steady_clock::now();
+  {
+    TempDir reference;
+    std::vector<std::string> args = request;
+    args[2] = (reference / "out").string();
+    ASSERT_EQ(run_cli(args).exit_code, 0);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::mt19937 random(20261223);
+  std::uniform_real_distribution<double> moment(0.0, 1.05 * seconds);
+  bool saw_new = false;
+  for (const int signo : {SIGINT, SIGTERM, SIGKILL, SIGINT, SIGTERM, SIGKILL}) {
+    const double at = moment(random);
+    const pid_t pid = spawn_cli(request);
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    ::kill(pid, signo);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    const std::string what = "signal " + std::to_string(signo) + " after " + std::to_string(at) +
+                             " s of " + std::to_string(seconds) + " s";
+    ASSERT_TRUE(fs::is_directory(out)) << what;
+    if (listed_phi(out) == 5.0) {
+      saw_new = true;
+      expect_complete(out, what);
+    } else {
+      EXPECT_EQ(names_in(out), previous_names) << what;
+      EXPECT_EQ(pt::read_file((out / "analysis.json").string()), previous_json) << what;
+    }
+    if (signo != SIGKILL) {
+      EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"out"})) << what;
+    }
+    // Back to the previous content for the next kill.
+    if (saw_new) {
+      const RunResult again = run_cli({"analyze", "--out", out.string()});
+      ASSERT_EQ(again.exit_code, 0) << describe(again);
+      saw_new = false;
+    }
+  }
+  // The next complete run removes a SIGKILL's leftovers.
+  const RunResult last = run_cli(request);
+  ASSERT_EQ(last.exit_code, 0) << describe(last);
+  expect_complete(out, "last run");
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"out"}));
+}
+
+// Item: two runs into one DIR at once both succeed; DIR is then one complete run, not a mix.
+TEST(AnalyzeCli, TwoRunsIntoOneDirAtOnce) {
+  TempDir dir;
+  const fs::path out = dir / "out";
+  const pid_t a = spawn_cli({"analyze", "--out", out.string(), "--orientation", "5,5,5"});
+  const pid_t b = spawn_cli({"analyze", "--out", out.string(), "--orientation", "10,10,10"});
+  ASSERT_GT(a, 0);
+  ASSERT_GT(b, 0);
+  int status_a = 0, status_b = 0;
+  ASSERT_EQ(::waitpid(a, &status_a, 0), a);
+  ASSERT_EQ(::waitpid(b, &status_b, 0), b);
+  EXPECT_TRUE(WIFEXITED(status_a) && WEXITSTATUS(status_a) == 0);
+  EXPECT_TRUE(WIFEXITED(status_b) && WEXITSTATUS(status_b) == 0);
+  expect_complete(out, "after two runs");
+  const double phi = listed_phi(out);
+  EXPECT_TRUE(phi == 5.0 || phi == 10.0) << phi;
+  // The figures are those of the analysis beside them.
+  const std::string html = pt::read_file((out / "index.html").string());
+  EXPECT_NE(html.find(phi == 5.0 ? "(5, 5, 5) deg" : "(10, 10, 10) deg"), std::string::npos);
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"out"}));
+}
+
+// Item: on a full file system analyze fails with exit 1 naming the file in DIR (not the staging
+// directory) and the system's reason, ENOSPC; nothing is left, not even an empty directory.
+// Oracle: a 4 KiB tmpfs, too small for analysis.json.
+TEST(AnalyzeCli, FullFileSystemLeavesNothingAndNamesEnospc) {
+  TempDir dir;
+  const fs::path mnt = dir / "mnt";
+  fs::create_directory(mnt);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=4k") != 0) {
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root / CAP_SYS_ADMIN)";
+  }
+  const fs::path out = mnt / "a" / "out";
+  const RunResult r = run_cli({"analyze", "--out", out.string(), "--no-figures"});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find((out / "analysis.json").string() + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(".pmloci-"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(mnt));
+  ::umount(mnt.c_str());
+}
+
+// Item: silent when stderr is not a terminal; on a terminal every step is shown, those over 1 s
+// with their time. Oracle: the captured stderr, and a pseudo-terminal from script(1).
+TEST(AnalyzeCli, ProgressOnATerminalOnly) {
+  TempDir dir;
+  const RunResult quiet = run_cli({"analyze", "--out", (dir / "q").string(), "--no-figures"});
+  ASSERT_EQ(quiet.exit_code, 0) << describe(quiet);
+  EXPECT_EQ(quiet.err, "");
+  if (::access("/usr/bin/script", X_OK) != 0) GTEST_SKIP() << "no script(1) for a terminal";
+  const std::string command = "/usr/bin/script -qec " +
+                              quote(quote(PMLOCI_CLI_PATH) + " analyze --no-figures --out " +
+                                    quote((dir / "t").string()) + " >/dev/null") +
+                              " /dev/null > " + quote((dir / "tty.txt").string());
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string shown = pt::read_file((dir / "tty.txt").string());
+  EXPECT_NE(shown.find("[1/3] inverse kinematics"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("[3/3] writing "), std::string::npos) << shown;
 }
 
 // Oracle: hand-written pages. The report escapes its text, links figures and files relative to

@@ -243,7 +243,7 @@ TEST(PlotCli, CoupledFigureIsTheCoupledWorkspace) {
   EXPECT_EQ(j, s.theta.size());
   const std::string svg = pt::read_file((dir / "coupled_workspace.svg").string());
   EXPECT_EQ(pt::xml_nesting_error(svg), "");
-  EXPECT_EQ(pt::count_of(svg, "X = theta cos(phi) [deg]"), 2u);
+  EXPECT_EQ(pt::count_of(svg, "X = θ cos(φ) [deg]"), 2u);
   EXPECT_NE(svg.find("V2 (3.21) = 0.185"), std::string::npos);
   const pt::PngInfo png = pt::png_info((dir / "coupled_workspace.png").string());
   EXPECT_EQ(png.width, 1200u);

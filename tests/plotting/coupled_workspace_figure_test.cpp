@@ -208,8 +208,8 @@ TEST(CoupledWorkspaceFigure, PlottedBoundaryIsTheWorkspaceBoundary) {
   // one drawn path per surface quadrilateral (pm3d).
   const std::string svg = read_file(fig.svg);
   EXPECT_EQ(xml_nesting_error(svg), "");
-  EXPECT_EQ(count_of(svg, "X = theta cos(phi) [deg]"), 2u);
-  EXPECT_EQ(count_of(svg, "Y = theta sin(phi) [deg]"), 2u);
+  EXPECT_EQ(count_of(svg, "X = θ cos(φ) [deg]"), 2u);
+  EXPECT_EQ(count_of(svg, "Y = θ sin(φ) [deg]"), 2u);
   EXPECT_EQ(count_of(svg, "z [mm]"), 2u);
   EXPECT_GE(count_of(svg, "V2 (3.21) = "), 1u);
   EXPECT_GE(count_of(svg, "m rad^2"), 1u);
@@ -240,7 +240,7 @@ TEST(CoupledWorkspaceFigure, RadiansAndSinglePanel) {
   for (int c : fig.constraint_pieces) EXPECT_EQ(c, 0);
   const std::string svg = read_file(fig.svg);
   EXPECT_EQ(xml_nesting_error(svg), "");
-  EXPECT_EQ(count_of(svg, "X = theta cos(phi) [rad]"), 1u);
+  EXPECT_EQ(count_of(svg, "X = θ cos(φ) [rad]"), 1u);
   EXPECT_EQ(count_of(svg, "[deg]"), 0u);
   const auto indices = read_indices(fig.data);
   ASSERT_EQ(indices.size(), 1u + 3u);  // surface and three bands, no constraint pieces

@@ -138,6 +138,9 @@ TEST(TopViewFigure, TracesConcurrentExactlyOnTheLocus) {
   EXPECT_NE(svg.find("x [mm]"), std::string::npos);
   EXPECT_NE(svg.find("condition 5a holds"), std::string::npos);
   EXPECT_NE(svg.find("traces d"), std::string::npos);
+  // Greek letters as Unicode text (a browser has no "Symbol" font: it shows "D" for Delta).
+  EXPECT_NE(svg.find("Δ"), std::string::npos);
+  EXPECT_EQ(svg.find("Symbol"), std::string::npos);
   expect_png(fig.png, 720, 800);
 
   const geometry::Pose off{Eigen::Vector3d(0.0, 0.0, 0.3), f.Q};
@@ -193,6 +196,11 @@ TEST(ConicMap, AgreesWithTheConicKernel) {
   EXPECT_NE(svg.find("elliptic"), std::string::npos);
   EXPECT_NE(svg.find("hyperbolic"), std::string::npos);
   EXPECT_EQ(count_of(svg, "[deg]"), 4u);  // two axes in two panels
+  // Greek letters as Unicode text, not the "Symbol" font that browsers show as Latin letters.
+  EXPECT_EQ(count_of(svg, "θ [deg]"), 2u);
+  EXPECT_EQ(count_of(svg, "ψ [deg]"), 2u);
+  EXPECT_GE(count_of(svg, "δ"), 2u);
+  EXPECT_EQ(svg.find("Symbol"), std::string::npos);
   expect_png(fig.png, 1200, 540);
   if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);
 }

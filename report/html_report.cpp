@@ -1,11 +1,11 @@
-#include "cli/report.hpp"
+#include "report/html_report.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 
-namespace pmloci::cli {
+namespace pmloci::report {
 
 Report::Report(std::string title, std::string version)
     : title_(std::move(title)), version_(std::move(version)) {}
@@ -15,7 +15,7 @@ void Report::add_input(const std::string& name, const std::string& value) {
 }
 
 std::size_t Report::add_section(const std::string& heading, const std::string& text) {
-  sections_.push_back(Section{heading, {}, {}, {}});
+  sections_.push_back(Section{heading, {}, {}, {}, {}});
   if (!text.empty()) sections_.back().paragraphs.push_back(text);
   return sections_.size() - 1;
 }
@@ -26,6 +26,8 @@ Report::Section& Report::current() {
 }
 
 void Report::add_text(const std::string& text) { current().paragraphs.push_back(text); }
+
+void Report::add_html(const std::string& html) { current().html.push_back(html); }
 
 void Report::add_figure(const std::string& caption, const std::string& svg,
                         const std::string& png, const std::string& script,
@@ -113,6 +115,7 @@ std::string Report::html() const {
     const Section& section = sections_[s];
     h << "<h2 id=\"section-" << s + 1 << "\">" << html_escape(section.heading) << "</h2>\n";
     for (const std::string& p : section.paragraphs) h << "<p>" << html_escape(p) << "</p>\n";
+    for (const std::string& fragment : section.html) h << fragment;
     for (const Figure& f : section.figures) {
       const std::string shown = !f.svg.empty() ? f.svg : f.png;
       h << "<figure>\n";
@@ -194,4 +197,4 @@ std::vector<std::string> broken_links(const std::string& index_path) {
   return broken;
 }
 
-}  // namespace pmloci::cli
+}  // namespace pmloci::report

@@ -1,14 +1,14 @@
-#include "cli/type2_figures.hpp"
+#include "report/type2_loci.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <system_error>
 
-#include "cli/common.hpp"
-#include "cli/derive.hpp"
+#include "report/derived_loci.hpp"
+#include "report/file_output.hpp"
 #include "loci/design_sweep.hpp"
 
-namespace pmloci::cli {
+namespace pmloci::report {
 
 namespace g = pmloci::geometry;
 namespace fs = std::filesystem;
@@ -31,8 +31,7 @@ Type2Loci load_or_derive_loci(const g::Mechanism& m, const std::string& mechanis
       std::error_code ec;
       if (!fs::is_regular_file(source, ec)) continue;
       const std::string name = "type2_family." + ext;
-      fs::copy_file(source, fs::path(dir) / name, fs::copy_options::overwrite_existing, ec);
-      if (ec) throw runtime_failure("cannot copy " + source.string() + ": " + ec.message());
+      copy_file(source.string(), (fs::path(dir) / name).string());
       out.files.emplace_back(name, what + std::string(" (copy of loci/generated/") + name + ")");
     }
     if (out.files.empty()) out.note = "the generated family files were not found";
@@ -40,14 +39,17 @@ Type2Loci load_or_derive_loci(const g::Mechanism& m, const std::string& mechanis
   }
   DerivedLoci derived;
   try {
-    derived = derive_loci_files(m, mechanism_path, dir, command);
+    derived = derive_loci(m, mechanism_path, command);
   } catch (const std::invalid_argument& e) {
     out.note = std::string("no Type II loci: ") + e.what();
     return out;
   }
   out.case1 = pmloci::loci::Type2Locus::from_table(derived.case1);
   out.case2 = pmloci::loci::Type2Locus::from_table(derived.case2);
-  out.files = derived.files;
+  for (const DerivedFile& f : derived.files) {
+    write_file_atomically((fs::path(dir) / f.name).string(), f.content);
+    out.files.emplace_back(f.name, f.description);
+  }
   out.source = "derived exactly from the mechanism file's rationals (as pmloci derive)";
   return out;
 }
@@ -77,4 +79,4 @@ double default_phi_av(const geometry::Mechanism& m) {
   return std::isnan(phi) ? 0.0 : phi;
 }
 
-}  // namespace pmloci::cli
+}  // namespace pmloci::report
