@@ -19,6 +19,7 @@ add_subdirectory(stiffness)
 add_subdirectory(dynamics)
 if(PMLOCI_BUILD_SYMBOLIC)
   add_subdirectory(symbolic)
+  add_subdirectory(report)
 endif()
 
 if(PMLOCI_BUILD_CLI)
