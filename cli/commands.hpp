@@ -66,6 +66,10 @@ struct SweepBackend {
 /// `sweep` with the given backend (same options and output as add_sweep_command(app)).
 void add_sweep_command(CLI::App& app, const SweepBackend& backend);
 
+/// `pmloci dynamics`, `pmloci identify`, `pmloci simulate`: inverse dynamics, identification
+/// and the DCCL closed loop (thesis, chapter 5; dynamics_command.cpp).
+void add_dynamics_commands(CLI::App& app);
+
 /// `pmloci sections MECH.json --case 1|2 --out FILE.csv|json ...`: z-sections of the Type II
 /// locus (section 4.3.5), the conic type map, the singularity-free region around a position.
 void add_sections_command(CLI::App& app);

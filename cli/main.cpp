@@ -32,5 +32,6 @@ int main(int argc, char** argv) {
   cli::add_sweep_command(app);
   cli::add_export_command(app);
   cli::add_sections_command(app);
+  cli::add_dynamics_commands(app);
   return cli::run_app(app, argc, argv, "pmloci");
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include "dynamics/detail/skew.hpp"
 #include "geometry/forward_kinematics.hpp"
 
 namespace pmloci::dynamics {
@@ -66,8 +67,7 @@ namespace {
 /// 6 x 6 spatial inertia about the frame origin, fixed-frame axes.
 Matrix6 spatial_inertia(const RigidBodyInertia& in, const Eigen::Matrix3d& R) {
   const Eigen::Vector3d c = R * in.com;
-  Eigen::Matrix3d cx;
-  cx << 0.0, -c.z(), c.y(), c.z(), 0.0, -c.x(), -c.y(), c.x(), 0.0;
+  const Eigen::Matrix3d cx = detail::skew(c);
   const Eigen::Matrix3d ic = R * in.inertia * R.transpose();
   Matrix6 s;
   s.topLeftCorner<3, 3>() = in.mass * Eigen::Matrix3d::Identity();

@@ -1,5 +1,6 @@
 #include "dynamics/motion.hpp"
 
+#include "dynamics/detail/skew.hpp"
 #include "geometry/check.hpp"
 
 namespace pmloci::dynamics {
@@ -32,11 +33,7 @@ double joint_component(const Eigen::Vector3d& leg_joints, geometry::Joint joint)
 
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
+using detail::skew;
 
 /// Leg joint rates and accelerations from the motion of P_i5 (eqs. (2.4), (2.12) differentiated
 /// in the polar form s_i = rho e1 + z k, e1 = Rz(theta_i1) j).

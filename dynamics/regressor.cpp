@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include "dynamics/detail/skew.hpp"
 #include "geometry/check.hpp"
 
 namespace pmloci::dynamics {
@@ -9,11 +10,7 @@ namespace {
 
 using Block610 = Eigen::Matrix<double, 6, 10>;
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
+using detail::skew;
 
 /// L(v) with I v = L(v) [I_xx, I_xy, I_xz, I_yy, I_yz, I_zz].
 Eigen::Matrix<double, 3, 6> inertia_map(const Eigen::Vector3d& v) {
