@@ -83,5 +83,27 @@ TEST(DynamicsCli, IdentifyAndSimulateWriteTheirReports) {
   EXPECT_TRUE(sim["adaptive"]["rms_error_last_period"].is_number());
 }
 
+TEST(DynamicsCli, OptimisedExcitingTrajectoryStaysFeasible) {
+  // Oracle: every sample of the optimised trajectory passes the same feasibility (the
+  // mechanical constraints of section 3.3 are checked by the command; here the library's
+  // reachability), and the condition number does not increase.
+  const TempDir dir;
+  write_text(dir / "start.json", R"({"q0": [0, 0, 0.40, 0.1, 0, 0], "base_frequency": 3.141592653589793,
+    "a": [[0.02, 0.01], [0.01, 0.02], [0.02, 0.01], [-0.05, 0.04], [0.05, 0.04], [0.04, -0.05]],
+    "b": [[-0.01, 0.02], [0.02, 0.01], [0.01, -0.02], [0.04, 0.05], [-0.05, 0.04], [0.05, 0.04]]})");
+  const RunResult r = run_cli({"identify", kMech, "--fourier", (dir / "start.json").string(), "--optimise", "20",
+                               "--min-dexterity", "0", "--samples", "100", "--out", (dir / "id").string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const auto j = nlohmann::json::parse(read_text(dir / "id" / "identify.json"));
+  EXPECT_LE(j["excitation"]["optimised_condition"].get<double>(), j["excitation"]["initial_condition"].get<double>());
+  nlohmann::json tr = j["excitation"]["trajectory"];
+  write_text(dir / "opt.json", tr.dump());
+  const dynamics::FourierTrajectory opt = dynamics::load_fourier_trajectory((dir / "opt.json").string());
+  const geometry::Mechanism m = geometry::load_mechanism(kMech);
+  for (int k = 0; k < 60; ++k) {
+    EXPECT_TRUE(dynamics::compute_motion(m, opt.state(opt.period() * k / 60)).reachable);
+  }
+}
+
 }  // namespace
 }  // namespace pmloci::cli::test
