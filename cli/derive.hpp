@@ -19,7 +19,15 @@ struct DerivedLoci {
   std::vector<std::pair<std::string, std::string>> files;  ///< file names in DIR, descriptions
   std::string fingerprint;        ///< of the mechanism's canonical text
   double seconds = 0.0;           ///< derivation time
+  /// One line per case: the content factors over the trigonometric ring, the primitive part's
+  /// degree and size and whether it is proven irreducible.
+  std::vector<std::string> summary;
 };
+
+/// The Type II locus of case `c` with its derived content factors: the family kernels for a
+/// mechanism of the equilateral family, otherwise the table derived exactly (in memory, no
+/// files) as `pmloci derive` does. @throws std::invalid_argument unless 3 legs are actuated.
+loci::Type2Locus type2_locus_for(const geometry::Mechanism& m, loci::ActuationCase c);
 
 /// FNV-1a 64 of the mechanism's canonical JSON text (stable across platforms and runs).
 std::string mechanism_fingerprint(const geometry::Mechanism& m);

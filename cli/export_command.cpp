@@ -17,6 +17,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/derive.hpp"
 #include "cli/mesh_export.hpp"
 #include "geometry/exact/mesh_io.hpp"
 #include "geometry/exact/surface_mesh.hpp"
@@ -217,11 +218,13 @@ ex::SurfaceMeshResult mesh_for_cad(const geometry::Mechanism& m, const CadMeshRe
   }
   const loci::ActuationCase c =
       request.what == "locus1" ? loci::ActuationCase::case1 : loci::ActuationCase::case2;
-  if (c == loci::ActuationCase::case1 && std::abs(request.Q(2, 2)) < 1e-12) {
-    throw runtime_failure(
-        "--what locus1: at this orientation the platform plane is vertical (cos theta cos "
-        "psi = 0), where det(A1) vanishes identically: the whole region is Type II "
-        "singular and there is no surface to mesh");
+  if (const loci::LocusVanishing v = loci::locus_vanishing(type2_locus_for(m, c), request.Q);
+      v.identically_zero) {
+    throw runtime_failure("--what " + request.what + ": at this orientation det_basis vanishes "
+                          "identically (derived factor " + v.reason + " = 0" +
+                          (c == loci::ActuationCase::case1 && v.vanishing_factor >= 0
+                               ? ": the platform attachment plane is vertical" : "") +
+                          "): the whole region is Type II singular and there is no surface to mesh");
   }
   const loci::ImplicitFunction S = loci::Type2Surface(m, c, request.Q).function();
   return ex::mesh_zero_set(S.value, S.gradient, region.value, region.gradient, bounds,

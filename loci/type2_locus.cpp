@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,11 @@ Type2Locus Type2Locus::family(const geometry::Mechanism& m, ActuationCase c) {
   l.family_ = true;
   l.b_ = m.family->b;
   l.r_ = m.family->r;
+  // The legs of the kernels: azimuths -60, +60, 180 deg (symbolic/type2_derivation.cpp,
+  // family_legs(), eqs. (A.2), (A.3)).
+  const double h = std::sqrt(3.0) / 2;
+  const Eigen::Vector3d dirs[3] = {{0.5, -h, 0.0}, {0.5, h, 0.0}, {-1.0, 0.0, 0.0}};
+  for (const Eigen::Vector3d& d : dirs) l.legs_.push_back({l.r_ * d, l.b_ * d});
   return l;
 }
 
@@ -47,10 +53,85 @@ Type2Locus Type2Locus::from_table(const LocusTable& table) {
   Type2Locus l;
   l.case_ = table.actuation;
   l.table_ = table;
+  if (table.legs.size() == 3) l.legs_ = table.legs;
   return l;
 }
 
+namespace {
+/// det of rows a, b, c restricted to the columns i, j, k.
+double det3(const double* a, const double* b, const double* c, int i, int j, int k) {
+  return a[i] * (b[j] * c[k] - b[k] * c[j]) - a[j] * (b[i] * c[k] - b[k] * c[i]) +
+         a[k] * (b[i] * c[j] - b[j] * c[i]);
+}
+}  // namespace
+
+double line_basis_determinant(const std::vector<LocusTable::Leg>& legs, ActuationCase c,
+                              const Eigen::Vector3d& p, const Eigen::Matrix3d& Q) {
+  PMLOCI_CHECK_ARG(legs.size() == 3, "line_basis_determinant(): needs 3 legs, got " << legs.size());
+  double q[3][3], s[3][3];  // Q b_i and s_i = p + Q b_i - p_i0
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Eigen::Vector3d qb = Q * legs[i].platform;
+    const Eigen::Vector3d si = p + qb - legs[i].base;
+    for (int k = 0; k < 3; ++k) q[i][k] = qb[k], s[i][k] = si[k];
+  }
+  if (c == ActuationCase::case1) {
+    // Rows h_i = (s_x, s_y, 0 | -q_z s_y, q_z s_x, q_x s_y - q_y s_x), k_i = (0, 0, 1 | q_y,
+    // -q_x, 0). Subtracting k_1 from k_2, k_3 and expanding along the d_z column (sign -1),
+    // then along the two rows k_j - k_1 (non-zero only in m_x, m_y; sign +1):
+    // det = -[(q_2 - q_1) x (q_3 - q_1)]_z * det[s_x, s_y, q_x s_y - q_y s_x]_i. The first factor
+    // is (Q n)_z times a constant: the platform-plane content factor.
+    const double plane = (q[1][0] - q[0][0]) * (q[2][1] - q[0][1]) -
+                         (q[1][1] - q[0][1]) * (q[2][0] - q[0][0]);
+    double h[3][3];
+    for (int i = 0; i < 3; ++i) {
+      h[i][0] = s[i][0], h[i][1] = s[i][1], h[i][2] = q[i][0] * s[i][1] - q[i][1] * s[i][0];
+    }
+    return -plane * det3(h[0], h[1], h[2], 0, 1, 2);
+  }
+  // Case 2: rows u_i = (s_y, -s_x, 0 | q_z s_x, q_z s_y, -q_x s_x - q_y s_y) and
+  // s_i = (s | q x s). Generalised Laplace expansion along the three u rows (their column 2 is
+  // 0): det = sum over the 10 column triples J of {0, 1, 3, 4, 5} of (-1)^(3 + sum J)
+  // det U[., J] det S[., J^c], with the 2 x 2 minors of rows 2, 3 shared.
+  double U[3][6], S[3][6];
+  for (int i = 0; i < 3; ++i) {
+    const double* qi = q[i];
+    const double* si = s[i];
+    U[i][0] = si[1], U[i][1] = -si[0], U[i][2] = 0.0;
+    U[i][3] = qi[2] * si[0], U[i][4] = qi[2] * si[1], U[i][5] = -qi[0] * si[0] - qi[1] * si[1];
+    S[i][0] = si[0], S[i][1] = si[1], S[i][2] = si[2];
+    S[i][3] = qi[1] * si[2] - qi[2] * si[1], S[i][4] = qi[2] * si[0] - qi[0] * si[2];
+    S[i][5] = qi[0] * si[1] - qi[1] * si[0];
+  }
+  double m[6][6], n[6][6];
+  for (int x = 0; x < 6; ++x) {
+    for (int y = x + 1; y < 6; ++y) {
+      m[x][y] = U[1][x] * U[2][y] - U[1][y] * U[2][x];
+      n[x][y] = S[1][x] * S[2][y] - S[1][y] * S[2][x];
+    }
+  }
+  static constexpr int kJ[10][3] = {{0, 1, 3}, {0, 1, 4}, {0, 1, 5}, {0, 3, 4}, {0, 3, 5},
+                                    {0, 4, 5}, {1, 3, 4}, {1, 3, 5}, {1, 4, 5}, {3, 4, 5}};
+  static constexpr int kK[10][3] = {{2, 4, 5}, {2, 3, 5}, {2, 3, 4}, {1, 2, 5}, {1, 2, 4},
+                                    {1, 2, 3}, {0, 2, 5}, {0, 2, 4}, {0, 2, 3}, {0, 1, 2}};
+  double det = 0.0;
+  for (int t = 0; t < 10; ++t) {
+    const int* J = kJ[t];
+    const int* K = kK[t];
+    const double u = U[0][J[0]] * m[J[1]][J[2]] - U[0][J[1]] * m[J[0]][J[2]] +
+                     U[0][J[2]] * m[J[0]][J[1]];
+    const double v = S[0][K[0]] * n[K[1]][K[2]] - S[0][K[1]] * n[K[0]][K[2]] +
+                     S[0][K[2]] * n[K[0]][K[1]];
+    det += ((3 + J[0] + J[1] + J[2]) % 2 != 0 ? -u : u) * v;
+  }
+  return det;
+}
+
 double Type2Locus::det_basis(const geometry::Pose& pose) const {
+  if (legs_.size() == 3) return line_basis_determinant(legs_, case_, pose.p, pose.Q);
+  return det_basis_polynomial(pose);
+}
+
+double Type2Locus::det_basis_polynomial(const geometry::Pose& pose) const {
   const EulerCosSin t = euler_cos_sin(pose.Q);
   const double x = pose.p.x(), y = pose.p.y(), z = pose.p.z();
   if (family_) {
@@ -224,6 +305,109 @@ Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q) {
   return classify_conic(E);
 }
 
+namespace {
+
+/// Midpoint-radius enclosure [mid - rad, mid + rad] with every rounding error of round-to-nearest
+/// double arithmetic bounded (u = 2^-53 per operation, the radius itself inflated by 8u and the
+/// smallest subnormal): the scalar the generated kernels and the table terms are enclosed in.
+struct Enclosure {
+  double mid = 0.0, rad = 0.0;
+  Enclosure() = default;
+  Enclosure(int v) : mid(v) {}  // NOLINT(google-explicit-constructor): exact integer constants
+  Enclosure(double m, double r) : mid(m), rad(r) {}
+};
+constexpr double kUnitRoundoff = 0x1p-53;
+double inflate(double r) { return r * (1.0 + 8.0 * kUnitRoundoff) + 0x1p-1074; }
+Enclosure operator+(const Enclosure& a, const Enclosure& b) {
+  const double m = a.mid + b.mid;
+  return {m, inflate(a.rad + b.rad + kUnitRoundoff * std::abs(m))};
+}
+Enclosure operator-(const Enclosure& a) { return {-a.mid, a.rad}; }
+Enclosure operator-(const Enclosure& a, const Enclosure& b) { return a + (-b); }
+Enclosure operator*(const Enclosure& a, const Enclosure& b) {
+  const double m = a.mid * b.mid;
+  return {m, inflate(std::abs(a.mid) * b.rad + a.rad * std::abs(b.mid) + a.rad * b.rad +
+                     kUnitRoundoff * std::abs(m))};
+}
+/// Division by an exact non-zero constant (the kernels' rational constants Scalar(p) / Scalar(q)).
+Enclosure operator/(const Enclosure& a, const Enclosure& b) {
+  if (b.rad != 0.0 || b.mid == 0.0) throw std::logic_error("Enclosure: division by an interval");
+  const double m = a.mid / b.mid;
+  return {m, inflate(a.rad / std::abs(b.mid) + kUnitRoundoff * std::abs(m))};
+}
+bool contains_zero(const Enclosure& e) { return std::abs(e.mid) <= e.rad; }
+
+/// The enclosure of a table term's trig monomial times its coefficient.
+Enclosure term_enclosure(const LocusTable::Term& term, const Enclosure trig[6]) {
+  Enclosure v(term.value, kUnitRoundoff * std::abs(term.value));  // the rational, rounded
+  for (std::size_t k = 0; k < 6; ++k) {
+    for (int e = term.exponents[3 + k]; e > 0; --e) v = v * trig[k];
+  }
+  return v;
+}
+
+}  // namespace
+
+LocusVanishing locus_vanishing(const Type2Locus& locus, const Eigen::Matrix3d& Q) {
+  const EulerCosSin t = euler_cos_sin(Q);
+  const double values[6] = {t.cphi, t.sphi, t.ctheta, t.stheta, t.cpsi, t.spsi};
+  Enclosure trig[6];
+  for (int k = 0; k < 6; ++k) trig[k] = Enclosure(values[k], kOrientationUncertainty);
+  LocusVanishing out;
+  std::vector<Enclosure> coefficients;
+  if (locus.family_) {
+    const Enclosure b(locus.b_, 0.0), r(locus.r_, 0.0);
+    if (locus.case_ == ActuationCase::case1) {
+      if (contains_zero(gen::type2_case1_content(b, r, trig[0], trig[1], trig[2], trig[3],
+                                                 trig[4], trig[5]))) {
+        out.vanishing_factor = 0;
+        out.reason = gen::type2_case1_content_text;
+      }
+      coefficients.resize(gen::type2_case1_det_size);
+      gen::type2_case1_det_coefficients(b, r, trig[0], trig[1], trig[2], trig[3], trig[4],
+                                        trig[5], coefficients.data());
+    } else {
+      coefficients.resize(gen::type2_case2_det_size);
+      gen::type2_case2_det_coefficients(b, r, trig[0], trig[1], trig[2], trig[3], trig[4],
+                                        trig[5], coefficients.data());
+    }
+  } else {
+    const auto& factors = locus.table_.content_factors;
+    for (std::size_t k = 0; k < factors.size() && out.vanishing_factor < 0; ++k) {
+      Enclosure v(0);
+      for (const LocusTable::Term& term : factors[k].terms) v = v + term_enclosure(term, trig);
+      if (contains_zero(v)) {
+        out.vanishing_factor = static_cast<int>(k);
+        out.reason = factors[k].text;
+      }
+    }
+    std::vector<std::array<int, 3>> monomials;
+    for (const LocusTable::Term& term : locus.table_.terms) {
+      const std::array<int, 3> e{term.exponents[0], term.exponents[1], term.exponents[2]};
+      std::size_t i = 0;
+      while (i < monomials.size() && monomials[i] != e) ++i;
+      if (i == monomials.size()) {
+        monomials.push_back(e);
+        coefficients.emplace_back(0);
+      }
+      coefficients[i] = coefficients[i] + term_enclosure(term, trig);
+    }
+  }
+  bool all_zero = true;
+  for (const Enclosure& e : coefficients) all_zero = all_zero && contains_zero(e);
+  if (out.vanishing_factor >= 0) {
+    out.identically_zero = true;
+  } else if (all_zero) {
+    out.identically_zero = true;
+    out.reason = "every coefficient of det_basis";
+  }
+  return out;
+}
+
+bool is_identically_singular(const Type2Locus& locus, const Eigen::Matrix3d& Q) {
+  return locus_vanishing(locus, Q).identically_zero;
+}
+
 LocusTable load_locus_table(const std::string& path, ActuationCase c) {
   std::ifstream in(path);
   PMLOCI_CHECK_ARG(in.good(), path << ": cannot open; expected a pmloci derive output (.loci.json)");
@@ -237,26 +421,70 @@ LocusTable load_locus_table(const std::string& path, ActuationCase c) {
   PMLOCI_CHECK_ARG(j.is_object() && j.contains(key) && j[key].contains("terms") &&
                        j[key]["terms"].is_array(),
                    path << ": /" << key << "/terms: expected an array of terms");
+  const auto read_terms = [&](const nlohmann::json& terms, const std::string& where) {
+    PMLOCI_CHECK_ARG(terms.is_array(), path << ": " << where << ": expected an array of terms");
+    std::vector<LocusTable::Term> out;
+    std::size_t k = 0;
+    for (const auto& term : terms) {
+      LocusTable::Term x{};
+      try {
+        x.exponents = term.at("exponents").get<std::array<int, 9>>();
+        x.rational = term.at("rational").get<std::string>();
+        x.value = term.at("value").get<double>();
+      } catch (const nlohmann::json::exception&) {
+        PMLOCI_CHECK_ARG(false, path << ": " << where << "/" << k
+                                     << ": expected {\"exponents\": [9 integers], \"rational\": "
+                                        "\"p/q\", \"value\": number}");
+      }
+      for (int e : x.exponents) {
+        PMLOCI_CHECK_ARG(e >= 0 && e < 32, path << ": " << where << "/" << k
+                                                << "/exponents: expected integers in [0, 31]");
+      }
+      out.push_back(x);
+      ++k;
+    }
+    return out;
+  };
   LocusTable t;
   t.actuation = c;
-  std::size_t k = 0;
-  for (const auto& term : j[key]["terms"]) {
-    LocusTable::Term x{};
-    try {
-      x.exponents = term.at("exponents").get<std::array<int, 9>>();
-      x.rational = term.at("rational").get<std::string>();
-      x.value = term.at("value").get<double>();
-    } catch (const nlohmann::json::exception&) {
-      PMLOCI_CHECK_ARG(false, path << ": /" << key << "/terms/" << k
-                                   << ": expected {\"exponents\": [9 integers], \"rational\": "
-                                      "\"p/q\", \"value\": number}");
+  t.terms = read_terms(j[key]["terms"], "/" + key + "/terms");
+  if (j[key].contains("content_factors")) {
+    std::size_t k = 0;
+    for (const auto& f : j[key]["content_factors"]) {
+      const std::string where = "/" + key + "/content_factors/" + std::to_string(k++);
+      PMLOCI_CHECK_ARG(f.is_object() && f.contains("terms") && f.contains("multiplicity") &&
+                           f["multiplicity"].is_number_integer() && f.contains("factor") &&
+                           f["factor"].is_string(),
+                       path << ": " << where
+                            << ": expected {\"factor\": text, \"multiplicity\": integer, "
+                               "\"terms\": [...]}");
+      LocusTable::Factor factor;
+      factor.terms = read_terms(f["terms"], where + "/terms");
+      factor.multiplicity = f["multiplicity"].get<int>();
+      factor.text = f["factor"].get<std::string>();
+      t.content_factors.push_back(factor);
     }
-    for (int e : x.exponents) {
-      PMLOCI_CHECK_ARG(e >= 0 && e < 32, path << ": /" << key << "/terms/" << k
-                                              << "/exponents: expected integers in [0, 31]");
+  }
+  if (j[key].contains("legs")) {
+    const auto& legs = j[key]["legs"];
+    PMLOCI_CHECK_ARG(legs.is_array() && (legs.empty() || legs.size() == 3),
+                     path << ": /" << key << "/legs: expected an array of 3 legs (or empty)");
+    std::size_t k = 0;
+    for (const auto& leg : legs) {
+      LocusTable::Leg x;
+      try {
+        const auto base = leg.at("base").get<std::array<double, 3>>();
+        const auto platform = leg.at("platform").get<std::array<double, 3>>();
+        x.base = Eigen::Vector3d(base[0], base[1], base[2]);
+        x.platform = Eigen::Vector3d(platform[0], platform[1], platform[2]);
+      } catch (const nlohmann::json::exception&) {
+        PMLOCI_CHECK_ARG(false, path << ": /" << key << "/legs/" << k
+                                     << ": expected {\"base\": [3 numbers], \"platform\": [3 "
+                                        "numbers]} [m]");
+      }
+      t.legs.push_back(x);
+      ++k;
     }
-    t.terms.push_back(x);
-    ++k;
   }
   return t;
 }

@@ -46,18 +46,44 @@ struct LocusTable {
     std::string rational;          ///< exact value "p/q"
     double value;                  ///< its double
   };
+  /// A factor of the content of det_basis (the gcd of its (x, y, z) coefficients over the
+  /// trigonometric ring with c^2 + s^2 = 1, derived by `pmloci derive`): terms in the trig
+  /// variables only (exponents of x, y, z are 0), with its multiplicity. Where a factor vanishes
+  /// the table vanishes for every position (e.g. (Q n)_z = 0: the platform attachment plane
+  /// is vertical, n its normal in the platform frame).
+  struct Factor {
+    std::vector<Term> terms;
+    int multiplicity = 1;
+    std::string text;  ///< CAS text of the factor
+  };
+  /// Attachment points of an actuated leg (base p_i0 in the fixed frame, platform b_i in the
+  /// platform frame) [m]: the geometry the table was derived from.
+  struct Leg {
+    Eigen::Vector3d base = Eigen::Vector3d::Zero();
+    Eigen::Vector3d platform = Eigen::Vector3d::Zero();
+  };
   ActuationCase actuation = ActuationCase::case1;
   std::vector<Term> terms;
+  /// The non-constant content factors (empty: the content is a number, or the table predates
+  /// them).
+  std::vector<Factor> content_factors;
+  /// The three actuated legs (empty for tables written before they were recorded): with them
+  /// det_basis() evaluates the structured basis determinant directly.
+  std::vector<Leg> legs;
 };
 
 /// Reads the table of case `c` from a `pmloci derive` output (DIR/<name>.loci.json: keys "case1",
 /// "case2", each {"case", "variables", "terms": [{"exponents": [9 ints], "rational": "p/q",
-/// "value": d}]}). @throws std::invalid_argument naming the file and the offending field.
+/// "value": d}], optionally "content_factors": [{"factor": text, "multiplicity": n, "terms":
+/// [terms as above]}] and "legs": [{"base": [3 numbers], "platform": [3 numbers]}] [m]}).
+/// @throws std::invalid_argument naming the file and the offending field.
 LocusTable load_locus_table(const std::string& path, ActuationCase c);
 
 struct Conic5a;
+struct LocusVanishing;
 class Type2Locus;
 Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q);
+LocusVanishing locus_vanishing(const Type2Locus& locus, const Eigen::Matrix3d& Q);
 
 class Type2Locus {
  public:
@@ -68,19 +94,66 @@ class Type2Locus {
   static Type2Locus from_table(const LocusTable& table);
 
   ActuationCase actuation() const { return case_; }
-  /// det_basis at a pose.
+  /// det_basis at a pose: the determinant of the structured 6 x 6 line basis evaluated
+  /// directly from Q and p (no Euler angles, no trigonometric functions; the legs of the family
+  /// member or of the table), or the table's polynomial for a table without legs.
   double det_basis(const geometry::Pose& pose) const;
+  /// det_basis from the coefficient polynomial (the generated kernels or the table terms) at
+  /// the Euler (cos, sin) of pose.Q: the reference det_basis() is checked against.
+  double det_basis_polynomial(const geometry::Pose& pose) const;
+  /// The attachment points the locus is evaluated with (family: from b, r; table: its legs).
+  const std::vector<LocusTable::Leg>& legs() const { return legs_; }
   /// The locus polynomial in (x, y, z) at a fixed orientation (double coefficients).
   XyzPolynomial at_orientation(const Eigen::Matrix3d& Q) const;
 
  private:
   friend Conic5a conic_5a(const Type2Locus& case1, const Eigen::Matrix3d& Q);
 
+  friend LocusVanishing locus_vanishing(const Type2Locus& locus, const Eigen::Matrix3d& Q);
+
   ActuationCase case_ = ActuationCase::case1;
   bool family_ = false;
   double b_ = 0.0, r_ = 0.0;
   LocusTable table_;
+  std::vector<LocusTable::Leg> legs_;
 };
+
+/// Determinant of the 6 x 6 actuated-line basis of geometry/actuated_line_basis.hpp (rows in
+/// the order of actuated_joints(); case 1: h_i = (s_ix, s_iy, 0), k = (0, 0, 1) through P_i5;
+/// case 2: u_i = (s_iy, -s_ix, 0), s_i; moments about C), s_i = p + Q b_i - p_i0, evaluated in
+/// closed form from its structure, branch-free: case 1 = -[(Q b_2 - Q b_1) x (Q b_3 - Q b_1)]_z
+/// * det[s_ix, s_iy, (Q b_i x s_i)_z] (the platform-plane factor times the conic); case 2 by
+/// the generalised Laplace expansion along the three u rows (10 terms). Source: eqs. (4.5),
+/// (4.12), (4.30).
+/// @param legs exactly 3 legs [m]; @param p [m]; @param Q rotation.
+double line_basis_determinant(const std::vector<LocusTable::Leg>& legs, ActuationCase c,
+                              const Eigen::Vector3d& p, const Eigen::Matrix3d& Q);
+
+/// Absolute uncertainty of each (cos, sin) of the Euler angles of a rotation given in double,
+/// with which the content factors and coefficients are enclosed by locus_vanishing(): the
+/// entries of a double rotation matrix carry ~1e-16, the angle extraction and libm's cos, sin a
+/// few ulp each.
+inline constexpr double kOrientationUncertainty = 1e-15;
+
+/// Whether the locus polynomial vanishes identically (every position Type II singular) at an
+/// orientation, decided from the derived factors with certified enclosures (midpoint-radius
+/// arithmetic with every rounding error bounded, inputs widened by kOrientationUncertainty).
+struct LocusVanishing {
+  /// True iff some content factor or every coefficient of det_basis at Q has an enclosure that
+  /// contains 0: the locus vanishes identically to within the precision of the orientation.
+  /// False is a proof: some coefficient is non-zero at every orientation within the
+  /// uncertainty.
+  bool identically_zero = false;
+  /// Index into the content factors of the first one whose enclosure contains 0 (-1: none).
+  int vanishing_factor = -1;
+  /// Text of that factor, or "every coefficient" when only the coefficients vanish.
+  std::string reason;
+};
+/// See LocusVanishing. Content factors: for the family kernels the generated content kernel
+/// (case 1: -(27/8) b^3 r cos theta cos psi); for a table its content_factors.
+LocusVanishing locus_vanishing(const Type2Locus& locus, const Eigen::Matrix3d& Q);
+/// locus_vanishing(locus, Q).identically_zero.
+bool is_identically_singular(const Type2Locus& locus, const Eigen::Matrix3d& Q);
 
 /// type2_locus(m, case1) / (m, case2): the family kernels when `m` is of the family.
 Type2Locus type2_locus_case1(const geometry::Mechanism& m);

@@ -147,8 +147,7 @@ Type2Sections type2_sections(const Type2Locus& locus, const Eigen::Matrix3d& Q,
                              const SectionGrid& grid, const Membership& inside) {
   Type2Sections s = type2_sections(make_dense_locus(locus.at_orientation(Q), grid.box),
                                    locus.actuation(), grid, inside);
-  s.platform_vertical = locus.actuation() == ActuationCase::case1 &&
-                        std::abs(Q(2, 2)) <= kCoefficientRelativeTolerance;
+  s.platform_vertical = locus_vanishing(locus, Q).vanishing_factor >= 0;
   return s;
 }
 

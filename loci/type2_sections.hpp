@@ -2,8 +2,8 @@
 /// \file type2_sections.hpp
 /// z-sections of the Type II loci at a fixed orientation (thesis, sections 4.2.8 and 4.3.5,
 /// Figs. 4.6 and 4.9): the algorithm S1-S9 of 4.3.5 on a grid of n_x x n_y x n_z nodes. The
-/// locus polynomial (S_Q of (4.38)-(4.42) for case 2, det of the basis = const * Q_zz * F_Q of
-/// (4.16) for case 1) is collapsed to a dense trivariate polynomial with double coefficients
+/// locus polynomial (S_Q of (4.38)-(4.42) for case 2, det of the basis = const * (Q n)_z * F_Q
+/// of (4.16) for case 1, n the normal of the platform attachment plane) is collapsed to a dense trivariate polynomial with double coefficients
 /// (DenseLocus); per z-plane its bivariate coefficients (the matrix C of (4.42)), per grid line
 /// the univariate coefficients by Horner, whose real roots inside the box are isolated by the
 /// derivative cascade (RealRoots below). Points outside the workspace (a membership predicate,
@@ -120,10 +120,11 @@ struct Type2Sections {
   long lines = 0;                         ///< univariate problems solved
   long roots_in_box = 0;                  ///< real roots in the box, before the workspace test
   long zero_lines = 0;                    ///< lines on which the polynomial vanishes identically
-  /// Case 1 with the platform plane vertical, |Q_zz| = |cos theta cos psi| <=
-  /// kCoefficientRelativeTolerance: the content factor of det(A1) vanishes and every position is
-  /// Type II singular (section 4.2.4 with theta or psi = +-pi/2); the points are those of the
-  /// conic factor alone. Set by the Type2Locus overload only.
+  /// A derived content factor of the locus vanishes at the orientation (locus_vanishing():
+  /// certified enclosure; case 1: the platform attachment plane is vertical, (Q n)_z = 0 with n
+  /// its normal in the platform frame, cos theta cos psi = 0 for the family, section 4.2.4 with
+  /// theta or psi = +-pi/2): every position is Type II singular; the points are those of the
+  /// rounding noise of the other factor. Set by the Type2Locus overload only.
   bool platform_vertical = false;
 };
 

@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
        "Case 1: the conic factor F_Q(x, y) = E1 x^2 + E2 y^2 + E3 x y + E4 x + E5 y + E6 of\n"
        "condition 5a (eqs. (4.16), (A.12)), normalised to coprime integer coefficients.",
        s1.primitive, params, {Var::x, Var::y}},
+      {"type2_case1_content",
+       "Case 1: the content of type2_case1_det (gcd of its (x, y) coefficients over the\n"
+       "trigonometric ring), a factor vanishing where the platform plane is vertical.",
+       s1.content, params, {}},
       {"type2_case2_det",
        "Case 2 (theta_i1, Dtheta_i3 actuated, 3-RRRS), equilateral family: det(A2) = S_Q(x, y, z)\n"
        "(eqs. (4.30), (4.38)-(4.42)); 46 monomials, degree 4 in x and y, 3 in z, total 5.",

@@ -7,6 +7,8 @@
 
 #include <ginac/version.h>
 
+#include "symbolic/ginac_bridge.hpp"
+
 namespace pmloci::symbolic {
 
 namespace {
@@ -123,6 +125,19 @@ std::string emit_cpp_kernel(const KernelSpec& spec) {
     table << "}";
     coeff_names[e] = "c[" + std::to_string(k) + "]";
     ++k;
+  }
+  if (spec.mains.empty()) {
+    // A polynomial in the parameters only (e.g. a content factor): its text and one function.
+    os << "/// CAS text of " << spec.name << "().\n";
+    os << "inline constexpr const char " << spec.name << "_text[] = \"" << to_cas_text(spec.polynomial)
+       << "\";\n\n";
+    for (const std::string& line : {spec.doc}) {
+      std::istringstream lines(line);
+      for (std::string l; std::getline(lines, l);) os << "/// " << l << "\n";
+    }
+    os << "template <class Scalar>\nScalar " << spec.name << "(" << params_decl << ") {\n"
+       << body.str() << "  Scalar c[1];\n" << coeff_body.str() << "  return c[0];\n}\n";
+    return os.str();
   }
   std::vector<std::string> main_names;
   for (Var v : spec.mains) main_names.push_back(var_name(v));

@@ -1,6 +1,8 @@
 #include "symbolic/type2_derivation.hpp"
 
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -56,7 +58,42 @@ mpq_class exact_decimal(double v) {
   return negative ? mpq_class(-q) : q;
 }
 
+mpq_class exact_length(double v, geometry::LengthUnit unit) {
+  const double per = geometry::metres_per(unit);
+  if (per == 1.0) return exact_decimal(v);
+  // The shortest decimal x in the file's unit that the loader maps to v (= x * per).
+  char buf[64];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof(buf), "%.*g", digits, v / per);
+    const double x = std::strtod(buf, nullptr);
+    if (x * per == v) return exact_decimal(x) * exact_decimal(per);
+  }
+  return exact_decimal(v);
+}
+
 std::vector<SymbolicLeg> mechanism_legs(const geometry::Mechanism& m) {
+  if (m.family.has_value()) {
+    // The shorthand: its points exactly, from b and r and the azimuths -60, +60, 180 deg
+    // (rationals and sqrt3), when the legs are still those of the shorthand.
+    const std::vector<geometry::Leg> built = geometry::equilateral_legs(*m.family, m.legs.front());
+    bool same = m.legs.size() == built.size();
+    for (std::size_t i = 0; same && i < built.size(); ++i) {
+      same = m.legs[i].base == built[i].base && m.legs[i].platform == built[i].platform &&
+             !m.legs[i].actuated.empty();
+    }
+    if (same) {
+      const P b(exact_length(m.family->b, m.file_units.length));
+      const P r(exact_length(m.family->r, m.file_units.length));
+      std::vector<SymbolicLeg> legs = family_legs();
+      for (SymbolicLeg& leg : legs) {
+        for (int k = 0; k < 3; ++k) {
+          leg.base[k] = leg.base[k].substitute(Var::r, r);
+          leg.platform[k] = leg.platform[k].substitute(Var::b, b);
+        }
+      }
+      return legs;
+    }
+  }
   std::vector<SymbolicLeg> legs;
   for (const geometry::Leg& leg : m.legs) {
     if (leg.actuated.empty()) continue;

@@ -332,6 +332,24 @@ Scalar type2_case1_conic(const Scalar& b, const Scalar& r, const Scalar& cphi, c
   return type2_case1_conic_horner(c, x, y);
 }
 
+/// CAS text of type2_case1_content().
+inline constexpr const char type2_case1_content_text[] = "(-27/8)*ctheta*cpsi*b^3*r";
+
+/// Case 1: the content of type2_case1_det (gcd of its (x, y) coefficients over the
+/// trigonometric ring), a factor vanishing where the platform plane is vertical.
+template <class Scalar>
+Scalar type2_case1_content(const Scalar& b, const Scalar& r, const Scalar& cphi, const Scalar& sphi, const Scalar& ctheta, const Scalar& stheta, const Scalar& cpsi, const Scalar& spsi) {
+  const Scalar t0 = r;  // r
+  const Scalar t1 = t0 * b;  // b*r
+  const Scalar t2 = t1 * b;  // b^2*r
+  const Scalar t3 = t2 * b;  // b^3*r
+  const Scalar t4 = t3 * cpsi;  // cpsi*b^3*r
+  const Scalar t5 = t4 * ctheta;  // ctheta*cpsi*b^3*r
+  Scalar c[1];
+  c[0] = -(Scalar(27) / Scalar(8)) * t5;  // 1
+  return c[0];
+}
+
 /// Exponents (x, y, z) of the coefficients of type2_case2_det_coefficients().
 inline constexpr int type2_case2_det_monomials[46][3] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}, {3, 1, 0}, {0, 2, 0}, {1, 2, 0}, {2, 2, 0}, {0, 3, 0}, {1, 3, 0}, {0, 4, 0}, {0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {3, 0, 1}, {4, 0, 1}, {0, 1, 1}, {1, 1, 1}, {2, 1, 1}, {3, 1, 1}, {0, 2, 1}, {1, 2, 1}, {2, 2, 1}, {0, 3, 1}, {1, 3, 1}, {0, 4, 1}, {0, 0, 2}, {1, 0, 2}, {2, 0, 2}, {3, 0, 2}, {0, 1, 2}, {1, 1, 2}, {2, 1, 2}, {0, 2, 2}, {1, 2, 2}, {0, 3, 2}, {0, 0, 3}, {1, 0, 3}, {2, 0, 3}, {0, 1, 3}, {1, 1, 3}, {0, 2, 3}};
 inline constexpr int type2_case2_det_size = 46;

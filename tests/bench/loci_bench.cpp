@@ -13,6 +13,7 @@
 #include "loci/generated/type2_family.gen.hpp"
 #include "loci/type2_locus.hpp"
 #include "symbolic/ginac_bridge.hpp"
+#include "symbolic/locus_table.hpp"
 #include "symbolic/type2_derivation.hpp"
 
 namespace {
@@ -113,6 +114,72 @@ void BM_Case2EigenDetAtPoint(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Case2EigenDetAtPoint);
+
+// det_basis at a general pose (position and orientation change at every point), both cases:
+// the structured line-basis determinant of Type2Locus::det_basis() for the family kernels and
+// for a derived table, next to the polynomial route and the Eigen baseline (build the 6 x 6
+// basis matrix A, LU determinant). Ratios in the closing note.
+std::vector<geometry::Pose> general_poses() {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.1, 0.1), z(0.2, 0.4), a(-0.8, 0.8);
+  std::vector<geometry::Pose> poses;
+  for (int i = 0; i < 1024; ++i) {
+    poses.push_back(geometry::Pose::from_euler({u(rng), u(rng), z(rng)}, {a(rng), a(rng), a(rng)}));
+  }
+  return poses;
+}
+
+loci::ActuationCase bench_case(const benchmark::State& state) {
+  return state.range(0) == 1 ? loci::ActuationCase::case1 : loci::ActuationCase::case2;
+}
+
+geometry::Mechanism figure_mechanism(loci::ActuationCase c) {
+  geometry::Mechanism m =
+      geometry::load_mechanism(std::string(PMLOCI_DATA_DIR) + "/mechanisms/figure_b207_r300.json");
+  if (c == loci::ActuationCase::case2) {
+    geometry::set_actuation(m, {geometry::Joint::theta1, geometry::Joint::delta_theta3});
+  }
+  return m;
+}
+
+void BM_GeneralPoseEigenDet(benchmark::State& state) {
+  const auto poses = general_poses();
+  const auto legs = geometry::line_basis_legs<double>(figure_mechanism(bench_case(state)));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const geometry::Pose& pose = poses[i++ & 1023];
+    const auto lines = geometry::actuated_line_basis(legs, pose.p, pose.Q);
+    Eigen::Matrix<double, 6, 6> A;
+    for (int k = 0; k < 6; ++k) A.row(k) = lines[static_cast<std::size_t>(k)].coordinates().transpose();
+    benchmark::DoNotOptimize(A.partialPivLu().determinant());
+  }
+}
+BENCHMARK(BM_GeneralPoseEigenDet)->Arg(1)->Arg(2);
+
+void BM_GeneralPoseFamilyPolynomial(benchmark::State& state) {
+  const auto poses = general_poses();
+  const loci::Type2Locus locus = loci::Type2Locus::family(figure_mechanism(bench_case(state)), bench_case(state));
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(locus.det_basis_polynomial(poses[i++ & 1023]));
+}
+BENCHMARK(BM_GeneralPoseFamilyPolynomial)->Arg(1)->Arg(2);
+
+void BM_GeneralPoseFamilyDetBasis(benchmark::State& state) {
+  const auto poses = general_poses();
+  const loci::Type2Locus locus = loci::Type2Locus::family(figure_mechanism(bench_case(state)), bench_case(state));
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(locus.det_basis(poses[i++ & 1023]));
+}
+BENCHMARK(BM_GeneralPoseFamilyDetBasis)->Arg(1)->Arg(2);
+
+void BM_GeneralPoseTableDetBasis(benchmark::State& state) {
+  const auto poses = general_poses();
+  const auto c = state.range(0) == 1 ? symbolic::ActuationCase::case1 : symbolic::ActuationCase::case2;
+  const loci::Type2Locus locus = loci::Type2Locus::from_table(symbolic::derive_case(asymmetric(), c).table);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(locus.det_basis(poses[i++ & 1023]));
+}
+BENCHMARK(BM_GeneralPoseTableDetBasis)->Arg(1)->Arg(2);
 
 // The conic at a fixed orientation: points per second (items/s).
 void BM_ConicPoints(benchmark::State& state) {

@@ -589,6 +589,32 @@ TEST(Type2Sections, VerticalPlatformIsFlagged) {
                    .platform_vertical);
 }
 
+#ifdef PMLOCI_TEST_HAVE_SYMBOLIC
+// Oracle: the geometry of the attachment plane. The asymmetric test mechanism's platform points
+// are off z_p = 0, so its plane is vertical where (Q n)_z = 0 (n its normal), not at
+// theta = 90 deg: the derived content factor decides, not Q_zz.
+TEST(Type2Sections, VerticalPlatformOfATiltedAttachmentPlane) {
+  const geometry::Mechanism m = test::asymmetric_mechanism();
+  const Type2Locus l1 = Type2Locus::from_table(
+      symbolic::derive_case(m, symbolic::ActuationCase::case1).table);
+  Eigen::Vector3d n = (m.legs[1].platform - m.legs[0].platform)
+                          .cross(m.legs[2].platform - m.legs[0].platform);
+  const double psi = 0.4;
+  const double theta = std::atan2(std::sin(psi) * n.x() - std::cos(psi) * n.z(), n.y());
+  SectionGrid g;
+  g.box.lo = Eigen::Vector3d(-0.2, -0.2, 0.1);
+  g.box.hi = Eigen::Vector3d(0.2, 0.2, 0.4);
+  g.nx = g.ny = 8;
+  g.nz = 2;
+  EXPECT_TRUE(type2_sections(l1, geometry::rotation_from_euler({0.1, theta, psi}), g, {})
+                  .platform_vertical);
+  EXPECT_FALSE(type2_sections(l1, geometry::rotation_from_euler({0.1, M_PI / 2, 0}), g, {})
+                   .platform_vertical);
+  EXPECT_FALSE(type2_sections(l1, geometry::rotation_from_euler({0.1, 0.2, M_PI / 2}), g, {})
+                   .platform_vertical);
+}
+#endif
+
 TEST(Type2Sections, BadInput) {
   const geometry::Mechanism m =
       geometry::load_mechanism(test::mechanism_path("figure_b207_r300.json"));
