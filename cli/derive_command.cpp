@@ -12,14 +12,15 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/derive.hpp"
+#include "cli/output_files.hpp"
 #include "geometry/mechanism_io.hpp"
+#include "loci/locus_table_file.hpp"
 #include "symbolic/emit_cpp.hpp"
 #include "symbolic/ginac_bridge.hpp"
 #include "symbolic/locus_table.hpp"
@@ -104,7 +105,9 @@ struct Options {
 void run(const Options& o) {
   const geometry::Mechanism m = [&] {
     try {
-      return geometry::load_mechanism(o.mechanism);
+      geometry::Mechanism loaded = geometry::load_mechanism(o.mechanism);
+      geometry::require_three_actuated_legs(loaded, o.mechanism);
+      return loaded;
     } catch (const geometry::MechanismFileError& e) {
       throw usage_error(e.what());
     }
@@ -115,22 +118,19 @@ void run(const Options& o) {
   const std::filesystem::path json_path = dir / (stem + ".loci.json");
   if (!o.force && std::filesystem::exists(json_path)) {
     try {
-      std::ifstream in(json_path);
-      const Json old = Json::parse(in);
-      if (old.value("mechanism_fingerprint", "") == print) {
+      if (loci::read_locus_table_file(json_path.string(), loci::ActuationCase::case2)
+              .mechanism_fingerprint == print) {
         std::cout << "pmloci derive: " << json_path.string() << " is up to date (fingerprint "
                   << print << ")\n";
         return;
       }
-    } catch (const std::exception&) {
-      // Unreadable old output: derive again.
+    } catch (const geometry::InputFileError&) {
+      // Unreadable or damaged old output: derive again.
     }
   }
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw usage_error("--out: cannot create directory \"" + o.out + "\": " + ec.message());
-
+  OutputDirectory out_dir(o.out, "--out");
   const DerivedLoci d = derive_loci_files(m, o.mechanism, o.out, "derive");
+  out_dir.commit();
   std::cout << "pmloci derive: " << m.name << ": both cases derived in " << d.seconds << " s\n";
   for (const std::string& line : d.summary) std::cout << "  " << line << "\n";
   std::cout << "  lengths in m, c*/s* = cos/sin of the Euler angles (1.1); wrote into " << o.out

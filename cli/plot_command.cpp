@@ -22,6 +22,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/output_files.hpp"
 #include "cli/report.hpp"
 #include "cli/type2_figures.hpp"
 #include "geometry/orientation.hpp"
@@ -96,6 +97,8 @@ void run_sections(const PlotOptions& o, const Context& context) {
                             std::filesystem::temp_directory_path().string());
     }
     const std::filesystem::path scratch = buffer.data();
+    // Removed on SIGINT/SIGTERM too (output_files.hpp).
+    const CleanupGuard scratch_guard(scratch.string(), CleanupGuard::Kind::directory);
     try {
       loci = load_or_derive_loci(context.mechanism, context.mechanism_path, scratch.string(),
                                  "plot", false);
@@ -186,7 +189,8 @@ void run_coupled(const PlotOptions& o, const Context& context) {
   const plotting::CoupledWorkspaceFigure f =
       plotting::plot_coupled_workspace(w, o.out, "coupled_workspace", context.mechanism.name, fo);
   std::cout << "pmloci plot: wrote " << f.svg << ", " << f.png << " (script " << f.script
-            << ", data " << f.data << "); V2 = " << number_text(w.volume) << " m rad^2 (3.21), "
+            << ", data " << f.data << "); V2 = " << number_text(w.volume * out_length(1.0, u) * out_angle(1.0, u) * out_angle(1.0, u))
+            << " " << len << "*" << ang << "^2 (3.21), "
             << f.surface_rows << " z-sections from " << number_text(out_length(w.z_min, u))
             << " to " << number_text(out_length(w.z_max, u)) << " " << len << ", max theta "
             << number_text(out_angle(w.max_theta, u)) << " " << ang

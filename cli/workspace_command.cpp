@@ -17,8 +17,10 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/certified_det_j.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/output_files.hpp"
 #include "cli/type2_figures.hpp"
 #include "geometry/exact/exact_shell_section.hpp"
 #include "geometry/orientation.hpp"
@@ -106,12 +108,6 @@ Json counts_json(const std::array<int, loci::kConstraintKinds + 1>& counts) {
   return j;
 }
 
-void make_out_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw runtime_failure("--out: cannot create directory \"" + dir + "\": " + ec.message());
-}
-
 void run_constant_orientation(const WorkspaceOptions& o, const Context& context) {
   const geometry::Units& u = context.units;
   const std::string len = length_name(u), ang = angle_name(u);
@@ -119,6 +115,7 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
   if (!o.orientation.empty()) e = parse_orientation(o.orientation, "--orientation", context).angles;
   const Eigen::Matrix3d Q = rotation_from_angles(e, context.euler);
   loci::ConstraintSet set = parse_constraints(o.constraints);
+  set.det_j_decider = exact_det_j_factory();
   loci::RaySearchOptions ro;
   if (!o.resolution.empty()) {
     const auto r = parse_two_ints(o.resolution, "--resolution", "n_polar,n_azimuth", 3, 4, 10000);
@@ -155,11 +152,14 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
         loci::constant_orientation_workspace(context.mechanism, Q, without, probe);
     if (!c.empty) {
       ro.centre = c.centre;
-      set.det_j_reference_sign = loci::det_j_sign(context.mechanism, geometry::Pose{c.centre, Q});
+      set.det_j_reference_sign =
+          loci::det_j_sign(context.mechanism, geometry::Pose{c.centre, Q}, set.det_j_decider);
+      // det J = 0 (proven) or undefined at the reference: its sign cannot be used (as V2).
+      if (set.det_j_reference_sign == 0.0) set.set(loci::ConstraintKind::det_j_sign, false);
     }
   }
   const loci::ConstantOrientationWorkspace w = loci::constant_orientation_workspace(context.mechanism, Q, set, ro);
-  make_out_dir(o.out);
+  OutputDirectory out_dir(o.out, "--out");
   std::string csv = csv_line({"i", "j", "polar[" + ang + "]", "azimuth[" + ang + "]", "x[" + len + "]",
                               "y[" + len + "]", "z[" + len + "]", "radius[" + len + "]", "active",
                               "intervals"});
@@ -191,6 +191,8 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
                      {"march_step", out_length(ro.march_step, u)}, {"tolerance", out_length(ro.tolerance, u)},
                      {"mode", o.mode}};
   j["empty"] = w.empty;
+  j["emptiness"] = loci::to_string(w.emptiness);
+  j["search_boxes"] = w.search_boxes;
   j["centre"] = {out_length(w.centre.x(), u), out_length(w.centre.y(), u), out_length(w.centre.z(), u)};
   const double f = out_length(1.0, u);
   j["volume"] = w.volume * f * f * f;
@@ -202,12 +204,16 @@ void run_constant_orientation(const WorkspaceOptions& o, const Context& context)
   j["boundary_csv"] = csv_path;
   const std::string json_path = (std::filesystem::path(o.out) / "workspace.json").string();
   write_file_atomically(json_path, j.dump(2) + "\n");
-  std::cout << "pmloci workspace: V1 = " << w.volume << " m^3";
+  std::cout << "pmloci workspace: V1 = " << w.volume * f * f * f << " " << unit_power(len, 3) << " ("
+            << loci::to_string(w.emptiness);
+  if (w.search_boxes > 0) std::cout << ", certified search over " << w.search_boxes << " boxes";
+  std::cout << ")";
   for (int k = 0; k <= loci::kConstraintKinds; ++k) {
     const int c = w.active_counts[static_cast<std::size_t>(k)];
     if (c > 0) std::cout << ", " << loci::to_string(static_cast<loci::ConstraintKind>(k)) << " " << c;
   }
   std::cout << "; wrote " << json_path << ", " << csv_path << "\n";
+  out_dir.commit();
 }
 
 void run_coupled(const WorkspaceOptions& o, const Context& context) {
@@ -238,8 +244,9 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
     co.constraints = parse_constraints(o.constraints);
     co.constraints.set(loci::ConstraintKind::det_j_sign, false);
   }
+  co.constraints.det_j_decider = exact_det_j_factory();
   const loci::CoupledWorkspace w = loci::coupled_workspace(context.mechanism, x, y, psi, co);
-  make_out_dir(o.out);
+  OutputDirectory out_dir(o.out, "--out");
   std::string csv = csv_line({"plane", "line", "z[" + len + "]", "phi[" + ang + "]", "theta[" + ang + "]",
                               "X[" + ang + "]", "Y[" + ang + "]", "active"});
   for (std::size_t i = 0; i < w.sections.size(); ++i) {
@@ -262,6 +269,7 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
   j["det_j_sign"] = co.det_j_sign;
   j["reference_det_sign"] = w.reference_det_sign;
   j["reference_singular"] = w.reference_singular;
+  j["reference_det_j_decision"] = loci::to_string(w.reference_status);
   j["empty"] = w.empty;
   const double fl = out_length(1.0, u), fa = out_angle(1.0, u);
   j["volume"] = w.volume * fl * fa * fa;
@@ -277,9 +285,11 @@ void run_coupled(const WorkspaceOptions& o, const Context& context) {
   j["surface_csv"] = csv_path;
   const std::string json_path = (std::filesystem::path(o.out) / "coupled.json").string();
   write_file_atomically(json_path, j.dump(2) + "\n");
-  std::cout << "pmloci workspace --coupled: V2 = " << w.volume << " m rad^2, z in [" << w.z_min
-            << ", " << w.z_max << "] m, max theta " << w.max_theta * 180 / M_PI << " deg; wrote "
+  std::cout << "pmloci workspace --coupled: V2 = " << w.volume * fl * fa * fa << " " << len << "*" << ang
+            << "^2, z in [" << out_length(w.z_min, u) << ", " << out_length(w.z_max, u) << "] " << len
+            << ", max theta " << out_angle(w.max_theta, u) << " " << ang << "; wrote "
             << json_path << ", " << csv_path << "\n";
+  out_dir.commit();
 }
 
 /// Volume tolerance of --shells [m^3] (target of the Gauss-Kronrod error estimate).
@@ -318,7 +328,7 @@ void run_shells(const WorkspaceOptions& o, const Context& context) {
   if (!o.z_given && v.z_max > v.z_min) {  // default: 5 heights evenly inside the z range
     for (int k = 1; k <= 5; ++k) z.push_back(v.z_min + (v.z_max - v.z_min) * k / 6.0);
   }
-  make_out_dir(o.out);
+  OutputDirectory out_dir(o.out, "--out");
   const double f = out_length(1.0, u);
   Json sections = Json::array();
   for (double zk : z) {
@@ -372,12 +382,15 @@ void run_shells(const WorkspaceOptions& o, const Context& context) {
                  {"z_min", out_length(v.z_min, u)},
                  {"z_max", out_length(v.z_max, u)},
                  {"pieces", v.pieces},
-                 {"sections", v.sections}};
+                 {"sections", v.sections},
+                 {"converged", v.converged}};
   const std::string json_path = (std::filesystem::path(o.out) / "shell_sections.json").string();
   write_file_atomically(json_path, j.dump(2) + "\n");
-  std::cout << "pmloci workspace --shells: volume " << v.volume << " m^3 (error bound "
-            << v.error_bound << " m^3, z in [" << v.z_min << ", " << v.z_max << "] m), "
+  std::cout << "pmloci workspace --shells: volume " << v.volume * f * f * f << " " << unit_power(len, 3)
+            << " (error bound " << v.error_bound * f * f * f << " " << unit_power(len, 3) << ", z in ["
+            << out_length(v.z_min, u) << ", " << out_length(v.z_max, u) << "] " << len << "), "
             << z.size() << " exact sections; wrote " << json_path << "\n";
+  out_dir.commit();
 }
 
 void run(const WorkspaceOptions& o) {
