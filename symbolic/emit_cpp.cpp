@@ -135,7 +135,11 @@ std::string emit_cpp_kernel(const KernelSpec& spec) {
       std::istringstream lines(line);
       for (std::string l; std::getline(lines, l);) os << "/// " << l << "\n";
     }
-    os << "template <class Scalar>\nScalar " << spec.name << "(" << params_decl << ") {\n"
+    std::string unused_decl;  // parameters a content factor may not contain
+    for (std::size_t i = 0; i < spec.params.size(); ++i) {
+      unused_decl += std::string(i ? ", " : "") + "[[maybe_unused]] const Scalar& " + var_name(spec.params[i]);
+    }
+    os << "template <class Scalar>\nScalar " << spec.name << "(" << unused_decl << ") {\n"
        << body.str() << "  Scalar c[1];\n" << coeff_body.str() << "  return c[0];\n}\n";
     return os.str();
   }

@@ -338,7 +338,7 @@ inline constexpr const char type2_case1_content_text[] = "(-27/8)*ctheta*cpsi*b^
 /// Case 1: the content of type2_case1_det (gcd of its (x, y) coefficients over the
 /// trigonometric ring), a factor vanishing where the platform plane is vertical.
 template <class Scalar>
-Scalar type2_case1_content(const Scalar& b, const Scalar& r, const Scalar& cphi, const Scalar& sphi, const Scalar& ctheta, const Scalar& stheta, const Scalar& cpsi, const Scalar& spsi) {
+Scalar type2_case1_content([[maybe_unused]] const Scalar& b, [[maybe_unused]] const Scalar& r, [[maybe_unused]] const Scalar& cphi, [[maybe_unused]] const Scalar& sphi, [[maybe_unused]] const Scalar& ctheta, [[maybe_unused]] const Scalar& stheta, [[maybe_unused]] const Scalar& cpsi, [[maybe_unused]] const Scalar& spsi) {
   const Scalar t0 = r;  // r
   const Scalar t1 = t0 * b;  // b*r
   const Scalar t2 = t1 * b;  // b^2*r
