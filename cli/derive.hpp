@@ -11,6 +11,7 @@
 namespace pmloci::cli {
 
 using report::mechanism_fingerprint;
+using report::type2_locus_for;
 
 /// What derive_loci_files() computed and wrote.
 struct DerivedLoci {
@@ -18,6 +19,7 @@ struct DerivedLoci {
   std::vector<std::pair<std::string, std::string>> files;  ///< file names in DIR, descriptions
   std::string fingerprint;        ///< of the mechanism's canonical text
   double seconds = 0.0;           ///< derivation time [s]
+  std::vector<std::string> summary;  ///< one line per case (report::DerivedLoci::summary)
 };
 
 /// report::derive_loci(), its files written atomically into DIR (which must exist).

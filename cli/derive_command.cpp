@@ -5,7 +5,8 @@
 ///                          and the mechanism fingerprint (a second run with the same mechanism
 ///                          only reports that DIR is up to date);
 ///   DIR/<name>_type2.gen.hpp  C++ kernels template <class Scalar> (cos/sin of (1.1), x, y, z);
-///   DIR/<name>_type2.tex   LaTeX;  DIR/<name>_type2.txt  text for Maple, Mathematica, SymPy.
+///   DIR/<name>_type2.tex   LaTeX; DIR/<name>_type2.txt Maple, <name>_type2.m Mathematica,
+///   <name>_type2.py SymPy: each case as its content factors times the primitive part.
 /// Lengths in metres (pmloci's internal unit), orientation by the standard Euler angles (1.1).
 
 #include <filesystem>
@@ -61,8 +62,12 @@ void run(const Options& o) {
   OutputDirectory out_dir(o.out, "--out");
   const DerivedLoci d = derive_loci_files(m, o.mechanism, o.out, "derive");
   out_dir.commit();
-  std::cout << "pmloci derive: " << m.name << ": both cases derived in " << d.seconds
-            << " s; wrote " << json_path.string() << " and " << stem << "_type2.{gen.hpp,tex,txt}\n";
+  std::cout << "pmloci derive: " << m.name << ": both cases derived in " << d.seconds << " s\n";
+  for (const std::string& line : d.summary) std::cout << "  " << line << "\n";
+  std::cout << "  lengths in m, c*/s* = cos/sin of the Euler angles (1.1); wrote into " << o.out
+            << ":";
+  for (const auto& [name, what] : d.files) std::cout << " " << name;
+  std::cout << "\n";
 }
 
 }  // namespace
@@ -70,7 +75,8 @@ void run(const Options& o) {
 DerivedLoci derive_loci_files(const geometry::Mechanism& m, const std::string& mechanism_path,
                               const std::string& dir, const std::string& command) {
   report::DerivedLoci d = report::derive_loci(m, mechanism_path, command);
-  DerivedLoci out{std::move(d.case1), std::move(d.case2), {}, d.fingerprint, d.seconds};
+  DerivedLoci out{std::move(d.case1), std::move(d.case2), {}, d.fingerprint, d.seconds,
+                  std::move(d.summary)};
   for (const report::DerivedFile& f : d.files) {
     write_file_atomically((std::filesystem::path(dir) / f.name).string(), f.content);
     out.files.emplace_back(f.name, f.description);

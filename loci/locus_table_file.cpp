@@ -57,10 +57,11 @@ LocusTableFile read_locus_table_file(const std::string& path, ActuationCase c) {
   const std::string term_form =
       R"({"exponents": [9 integers], "rational": "p/q", "value": finite number})";
   out.table.actuation = c;
-  const json& terms = (*block)["terms"];
+  const auto read_terms = [&](const json& terms, const std::string& terms_at) {
+  std::vector<LocusTable::Term> read;
   for (std::size_t k = 0; k < terms.size(); ++k) {
     const json& term = terms[k];
-    const std::string at = json_child(terms_path, k);
+    const std::string at = json_child(terms_at, k);
     if (!term.is_object()) fail(at, "must be " + term_form + "; got " + describe_json(term));
     for (auto it = term.begin(); it != term.end(); ++it) {
       if (it.key() != "exponents" && it.key() != "rational" && it.key() != "value") {
@@ -99,7 +100,52 @@ LocusTableFile read_locus_table_file(const std::string& path, ActuationCase c) {
                                                              : describe_json(*value)));
     }
     x.value = value->get<double>();
-    out.table.terms.push_back(x);
+    read.push_back(x);
+  }
+  return read;
+  };
+  out.table.terms = read_terms((*block)["terms"], terms_path);
+  // Optional (written by `pmloci derive` since the content over the trig ring): the content
+  // factors with their exact terms, and the legs the table was derived from [m].
+  if (const auto f = block->find("content_factors"); f != block->end()) {
+    const std::string at = "/" + key + "/content_factors";
+    if (!f->is_array()) fail(at, "must be an array of factors; got " + describe_json(*f));
+    for (std::size_t k = 0; k < f->size(); ++k) {
+      const json& factor = (*f)[k];
+      const std::string fat = json_child(at, k);
+      if (!factor.is_object() || !factor.contains("terms") || !factor["terms"].is_array() ||
+          !factor.contains("multiplicity") || !factor["multiplicity"].is_number_integer() ||
+          !factor.contains("factor") || !factor["factor"].is_string()) {
+        fail(fat, R"(must be {"factor": text, "multiplicity": integer, "terms": [terms]}; got )" +
+                      describe_json(factor));
+      }
+      LocusTable::Factor x;
+      x.terms = read_terms(factor["terms"], json_child(fat, "terms"));
+      x.multiplicity = factor["multiplicity"].get<int>();
+      x.text = factor["factor"].get<std::string>();
+      out.table.content_factors.push_back(x);
+    }
+  }
+  if (const auto legs = block->find("legs"); legs != block->end()) {
+    const std::string at = "/" + key + "/legs";
+    if (!legs->is_array() || (!legs->empty() && legs->size() != 3)) {
+      fail(at, "must be an array of 3 legs (or empty); got " + describe_json(*legs));
+    }
+    for (std::size_t k = 0; k < legs->size(); ++k) {
+      const json& leg = (*legs)[k];
+      LocusTable::Leg x;
+      for (const char* name : {"base", "platform"}) {
+        const auto v = leg.is_object() ? leg.find(name) : leg.end();
+        if (!leg.is_object() || v == leg.end() || !v->is_array() || v->size() != 3 ||
+            !(*v)[0].is_number() || !(*v)[1].is_number() || !(*v)[2].is_number()) {
+          fail(json_child(json_child(at, k), name), "must be an array of 3 numbers [m]");
+        }
+        const Eigen::Vector3d point((*v)[0].get<double>(), (*v)[1].get<double>(),
+                                    (*v)[2].get<double>());
+        (std::string(name) == "base" ? x.base : x.platform) = point;
+      }
+      out.table.legs.push_back(x);
+    }
   }
   return out;
 }
