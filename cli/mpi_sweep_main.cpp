@@ -23,7 +23,8 @@ namespace {
 
 namespace loci = pmloci::loci;
 
-constexpr std::size_t kFixedFields = 7;  // index, alpha1, alpha2, r, phi_av, volume, computed
+// index, alpha1, alpha2, r, phi_av, volume, computed, emptiness, search_boxes, det_j_reference
+constexpr std::size_t kFixedFields = 10;
 constexpr std::size_t kStride = kFixedFields + loci::kConstraintKinds + 1;
 
 std::vector<double> pack(const loci::SweepResult& part) {
@@ -31,7 +32,8 @@ std::vector<double> pack(const loci::SweepResult& part) {
   out.reserve(part.entries.size() * kStride);
   for (const loci::SweepEntry& e : part.entries) {
     out.insert(out.end(), {static_cast<double>(e.index), e.alpha1, e.alpha2, e.r, e.phi_av,
-                           e.volume, e.computed ? 1.0 : 0.0});
+                           e.volume, e.computed ? 1.0 : 0.0, static_cast<double>(e.emptiness),
+                           static_cast<double>(e.search_boxes), static_cast<double>(e.det_j_reference)});
     for (int c : e.active_counts) out.push_back(static_cast<double>(c));
   }
   return out;
@@ -53,6 +55,9 @@ loci::SweepResult unpack(const double* data, std::size_t count, std::size_t firs
     e.phi_av = d[4];
     e.volume = d[5];
     e.computed = d[6] != 0.0;
+    e.emptiness = static_cast<loci::EmptinessStatus>(static_cast<int>(d[7]));
+    e.search_boxes = static_cast<std::int64_t>(d[8]);
+    e.det_j_reference = static_cast<loci::DetJDecision::Status>(static_cast<int>(d[9]));
     for (std::size_t c = 0; c < e.active_counts.size(); ++c) {
       e.active_counts[c] = static_cast<int>(d[kFixedFields + c]);
     }
