@@ -35,6 +35,7 @@ set(PMLOCI_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
 add_subdirectory(geometry)
 add_subdirectory(loci)
+add_subdirectory(mesh)
 add_subdirectory(stiffness)
 add_subdirectory(plotting)
 if(PMLOCI_BUILD_SYMBOLIC)
@@ -45,7 +46,7 @@ if(PMLOCI_BUILD_CLI)
 endif()
 
 add_library(pmloci_all INTERFACE)
-target_link_libraries(pmloci_all INTERFACE pmloci::geometry pmloci::loci pmloci::plotting)
+target_link_libraries(pmloci_all INTERFACE pmloci::geometry pmloci::loci pmloci::mesh pmloci::plotting)
 add_library(pmloci::pmloci ALIAS pmloci_all)
 
 if(PMLOCI_BUILD_TESTS)

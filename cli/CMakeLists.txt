@@ -21,7 +21,7 @@ add_library(pmloci_cli STATIC
   stiffness_command.cpp)
 target_include_directories(pmloci_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pmloci_cli PUBLIC
-  pmloci::geometry pmloci::geometry_exact pmloci::loci pmloci::plotting pmloci::stiffness pmloci::symbolic CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE pmloci_warnings)
+  pmloci::geometry pmloci::geometry_exact pmloci::mesh pmloci::loci pmloci::plotting pmloci::stiffness pmloci::symbolic CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE pmloci_warnings)
 target_compile_definitions(pmloci_cli PUBLIC
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}"
   PMLOCI_VERSION="${PROJECT_VERSION}"

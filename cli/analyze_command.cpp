@@ -17,7 +17,8 @@
 /// condition 5a, conic type map, dexterity map, workspace volume over two orientation angles,
 /// the workspace at constant (x, y, psi) of section 3.4 as Fig. 3.8) as SVG + PNG with their
 /// gnuplot scripts and data, and DIR/index.html linking everything.
-/// The figures are drawn at the orientation of --orientation, else at (10, 10, 10) deg.
+/// The figures are drawn at the orientation of --orientation, else at
+/// mesh::default_orientation_deg() = (10, 30, 30) deg, the default of `pmloci export`.
 
 #include <unistd.h>
 
@@ -41,13 +42,13 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/derive.hpp"
-#include "cli/mesh_export.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/jacobians.hpp"
 #include "cli/report.hpp"
 #include "cli/type2_figures.hpp"
 #include "geometry/exact/exact_line.hpp"
-#include "geometry/exact/mesh_io.hpp"
+#include "mesh/cad_mesh.hpp"
+#include "mesh/mesh_io.hpp"
 #include "geometry/exact/line_variety.hpp"
 #include "geometry/exact/mechanism_singularity.hpp"
 #include "geometry/orientation.hpp"
@@ -659,51 +660,65 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
     results.coupled_json = coupled;
   }
 
-  // CAD meshes at the figures' orientation: `pmloci export` with a tolerance relative to the
-  // workspace's size, coarse enough for the report's time budget.
+  // CAD meshes at the figures' orientation: exactly `pmloci export` with its defaults (tolerance
+  // mesh::default_tolerance(), clip: the workspace solid with z >= 0), each with its sidecar.
   if (volume.volume > 0.0) {
-    const lc::AxisBox box = lc::shell_workspace_bounds(shells);
-    const double tolerance = kReportMeshRelativeTolerance * (box.max - box.min).norm();
+    const double tolerance = mesh::default_tolerance(lc::shell_workspace_bounds(shells));
     const double scale = 1.0 / g::metres_per(in.context.units.length);
     report.add_section("CAD meshes",
                        "Binary STL in " + len + " at " + orientation_text + ", tolerance " +
-                           number_text(tolerance * scale) + " " + len +
-                           " (Mesh_3 facet distance; " + number_text(kReportMeshRelativeTolerance) +
-                           " of the workspace box diagonal); the loci clipped to the workspace, "
-                           "the workspace cut by z >= 0 (3.8) with its sharp edges protected; "
-                           "every other vertex projected onto its surface. For other tolerances, "
-                           "formats or a box: pmloci export.");
+                           number_text(tolerance * scale) + " " + len + " (" +
+                           number_text(mesh::kDefaultRelativeTolerance) +
+                           " of the workspace box diagonal, the default of pmloci export); every "
+                           "surface clipped to the workspace solid (z >= 0 (3.8) included), the "
+                           "workspace's sharp edges protected; each file checked manifold, "
+                           "oriented, without self-intersections and within the tolerance as "
+                           "read back, with a JSON sidecar (.json). Reproduced by pmloci export "
+                           "MECH --what W --orientation as stated.");
     Json meshes = Json::array();
     for (const std::string what : {"locus1", "locus2", "workspace"}) {
-      CadMeshRequest request;
+      mesh::CadMeshRequest request;
       request.what = what;
       request.Q = Q;
       request.options.tolerance = tolerance;
-      ex::SurfaceMeshResult mesh;
+      request.options.max_triangles = mesh::kDefaultMaxTriangles;
+      mesh::CadMesh result;
       try {
-        mesh = mesh_for_cad(m, request);
-      } catch (const CliError& err) {
-        report.add_text(what + ": " + err.what());
+        result = mesh::mesh_for_cad(m, request);
+      } catch (const std::exception& err) {  // identically singular, budget, failed check
+        report.add_text(what + ": " + err.what() + " (no mesh).");
         continue;
       }
-      const ex::MeshQuality& q = mesh.quality;
-      if (q.triangles == 0) {
+      const mesh::MeshQuality& q = result.result.quality;
+      if (result.empty()) {
         report.add_text(what + ": the surface does not meet the workspace (no mesh).");
         continue;
       }
-      const std::string name = "mesh_" + what + ".stl";
-      write_file_atomically(
-          (fs::path(dir) / name).string(),
-          ex::write_mesh(mesh.mesh, ex::MeshFormat::stl_binary, scale,
-                         cad_mesh_comments(what, len, tolerance * scale, m.name, orientation_text,
-                                           "workspace")));
+      mesh::CadMeshInfo info;
+      info.what = what;
+      info.mechanism_name = m.name;
+      info.mechanism_file = in.mechanism_path;
+      info.unit = len;
+      info.scale = scale;
+      info.angles = in.figure_angles;
+      info.angle_unit = ang;
+      info.convention = euler_name(in.context.euler);
+      info.clip_text = "the workspace solid (leg lengths (3.3)), z >= 0 " + len;
+      info.tolerance = tolerance;
+      const std::string name = mesh::cad_mesh_file_name(info, mesh::MeshFormat::stl_binary);
+      const std::string bytes = mesh::write_mesh(result.result.mesh, mesh::MeshFormat::stl_binary,
+                                                 scale, mesh::cad_mesh_comments(info));
+      write_file_atomically((fs::path(dir) / name).string(), bytes);
+      write_file_atomically((fs::path(dir) / (name + ".json")).string(),
+                            mesh::cad_mesh_sidecar(info, name, mesh::MeshFormat::stl_binary,
+                                                   bytes, result));
       report.add_file(name, std::to_string(q.triangles) + " triangles, " +
                                 (q.closed ? "closed" : "open") + ", " +
                                 std::to_string(q.components) + " component(s), max vertex "
                                 "distance " + number_text(q.max_vertex_distance * scale) + " " +
-                                len);
-      meshes.push_back({{"file", name}, {"what", what}, {"triangles", q.triangles},
-                        {"closed", q.closed}, {"oriented", q.oriented},
+                                len + " (sidecar " + name + ".json)");
+      meshes.push_back({{"file", name}, {"sidecar", name + ".json"}, {"what", what},
+                        {"triangles", q.triangles}, {"closed", q.closed}, {"oriented", q.oriented},
                         {"tolerance", tolerance * scale}});
     }
     results.loci_json["meshes"] = meshes;
@@ -834,7 +849,7 @@ void run_analyze(const AnalyzeOptions& options) {
     in.figure_angles = {poses.front().values[3], poses.front().values[4], poses.front().values[5]};
   } else {
     const double deg = M_PI / 180.0;
-    const double* o = kOrientationsDeg[1];
+    const std::array<double, 3> o = mesh::default_orientation_deg();  // shared with export
     in.figure_orientation = g::rotation_from_euler({o[0] * deg, o[1] * deg, o[2] * deg});
     in.figure_angles = {out_angle(o[0] * deg, context.units), out_angle(o[1] * deg, context.units),
                         out_angle(o[2] * deg, context.units)};

@@ -13,6 +13,7 @@ gtest_discover_tests(pmloci_geometry_tests TEST_PREFIX "geometry." PROPERTIES LA
 
 add_subdirectory(geometry/exact)
 add_subdirectory(loci)
+add_subdirectory(mesh)
 add_subdirectory(plotting)
 add_subdirectory(stiffness)
 if(PMLOCI_BUILD_SYMBOLIC)

@@ -1,15 +1,13 @@
-# pmloci::geometry_exact: exact line geometry (CGAL/GMP) and certified predicates. The only
-# target that includes CGAL. Its public headers name CGAL::Gmpq (the exact-line API), so CGAL is
-# a PUBLIC dependency of this target (and of no other).
+# pmloci::geometry_exact: exact line geometry (CGAL/GMP) and certified predicates (the CAD meshes
+# are in mesh/). Its public headers name CGAL::Gmpq (the exact-line API), so CGAL is a PUBLIC
+# dependency of this target (pmloci::mesh uses CGAL privately).
 add_library(pmloci_geometry_exact STATIC
   exact_line.cpp
   exact_pose.cpp
   line_variety.cpp
   mechanism_singularity.cpp
   type2_predicate.cpp
-  surface_mesh.cpp
   exact_shell_section.cpp
-  mesh_io.cpp
   detail/integer_linear_algebra.cpp
   detail/radical_number.cpp
   detail/rational_conversions.cpp)

@@ -14,7 +14,7 @@ target_link_libraries(pmloci_exact_bench PRIVATE pmloci::geometry_exact pmloci::
 target_compile_definitions(pmloci_exact_bench PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 
 add_executable(pmloci_mesh_bench mesh_bench.cpp)
-target_link_libraries(pmloci_mesh_bench PRIVATE pmloci::geometry_exact pmloci::loci benchmark::benchmark pmloci_warnings)
+target_link_libraries(pmloci_mesh_bench PRIVATE pmloci::mesh pmloci::loci benchmark::benchmark pmloci_warnings)
 target_compile_definitions(pmloci_mesh_bench PRIVATE PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")
 
 # Type II sections (thesis 4.3.5 grid) and the singularity-free flood fill, one core.

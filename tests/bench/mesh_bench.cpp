@@ -1,4 +1,4 @@
-// Cost of the CAD meshes of `pmloci export` (geometry/exact/surface_mesh.hpp on the implicit
+// Cost of the CAD meshes of `pmloci export` (mesh/surface_mesh.hpp on the implicit
 // functions of loci/locus_surfaces.hpp): one Type II locus surface of each actuation case at
 // 0.5 mm tolerance clipped to the prototype's workspace (data/mechanisms/prototype_table_3_1.json,
 // Table 3.1) at (phi, theta, psi) = (10, 30, 30) deg, and the workspace boundary itself: the
@@ -12,7 +12,7 @@
 #include <limits>
 #include <string>
 
-#include "geometry/exact/surface_mesh.hpp"
+#include "mesh/surface_mesh.hpp"
 #include "geometry/mechanism_io.hpp"
 #include "geometry/orientation.hpp"
 #include "loci/locus_surfaces.hpp"
@@ -33,13 +33,13 @@ Eigen::Matrix3d orientation() {
   return geometry::rotation_from_euler({10 * deg, 30 * deg, 30 * deg});
 }
 
-geometry::exact::MeshBounds bounds(const std::vector<loci::LegShell>& shells) {
+mesh::MeshBounds bounds(const std::vector<loci::LegShell>& shells) {
   const loci::AxisBox b = loci::shell_workspace_bounds(shells);
   const double margin = 0.02 * (b.max - b.min).norm();
   return {b.min - Eigen::Vector3d::Constant(margin), b.max + Eigen::Vector3d::Constant(margin)};
 }
 
-void report(benchmark::State& state, const geometry::exact::SurfaceMeshResult& r) {
+void report(benchmark::State& state, const mesh::SurfaceMeshResult& r) {
   state.counters["triangles"] = static_cast<double>(r.quality.triangles);
   state.counters["vertices"] = static_cast<double>(r.quality.vertices);
   state.counters["min_angle_deg"] = r.quality.min_angle_deg;
@@ -50,6 +50,9 @@ void report(benchmark::State& state, const geometry::exact::SurfaceMeshResult& r
   state.counters["components"] = static_cast<double>(r.quality.components);
   state.counters["border_edges"] = static_cast<double>(r.quality.border_edges);
   state.counters["non_manifold"] = static_cast<double>(r.quality.non_manifold_vertices);
+  state.counters["rms_vertex_dist_mm"] = 1e3 * r.quality.rms_vertex_distance;
+  state.counters["self_intersections"] = static_cast<double>(r.quality.self_intersections);
+  state.counters["singular_faces_removed"] = static_cast<double>(r.repairs.singular_faces_removed);
   state.counters["unprojected"] = static_cast<double>(r.repairs.unprojected_vertices);
   state.counters["curve_projected"] = static_cast<double>(r.repairs.curve_projected);
   state.counters["max_aspect"] = r.quality.max_aspect_ratio;
@@ -60,11 +63,11 @@ void BM_MeshLocus(benchmark::State& state) {
   const auto shells = loci::leg_shells(prototype(), orientation());
   const loci::ImplicitFunction w = loci::shell_workspace_function(shells);
   const loci::ImplicitFunction s = loci::Type2Surface(prototype(), c, orientation()).function();
-  geometry::exact::SurfaceMeshOptions o;
+  mesh::SurfaceMeshOptions o;
   o.tolerance = 0.5e-3;
-  geometry::exact::SurfaceMeshResult r;
+  mesh::SurfaceMeshResult r;
   for (auto _ : state) {
-    r = geometry::exact::mesh_zero_set(s.value, s.gradient, w.value, w.gradient, bounds(shells),
+    r = mesh::mesh_zero_set(s.value, s.gradient, w.value, w.gradient, bounds(shells),
                                        o);
     benchmark::DoNotOptimize(r.mesh.triangles.data());
   }
@@ -77,15 +80,15 @@ void BM_MeshWorkspace(benchmark::State& state) {
   const bool floor = state.range(0) >= 1, protect = state.range(0) == 2;
   const double z_floor = floor ? 0.0 : -std::numeric_limits<double>::infinity();
   loci::ImplicitFunction w = loci::shell_workspace_function(shells);
-  geometry::exact::MeshBounds box = bounds(shells);
+  mesh::MeshBounds box = bounds(shells);
   if (floor) {
     w = loci::intersection_function({w, loci::z_floor_function(z_floor)});
     const loci::AxisBox b = loci::shell_workspace_bounds(shells);
     box.min.z() = -0.02 * (b.max - b.min).norm();
   }
-  geometry::exact::SurfaceMeshOptions o;
+  mesh::SurfaceMeshOptions o;
   o.tolerance = 0.5e-3;
-  geometry::exact::SurfaceMeshResult r;
+  mesh::SurfaceMeshResult r;
   std::size_t edges = 0;
   for (auto _ : state) {
     if (protect) {
@@ -93,7 +96,7 @@ void BM_MeshWorkspace(benchmark::State& state) {
       edges = e.size();
       o.features = loci::edge_polylines(e);
     }
-    r = geometry::exact::mesh_region_boundary(w.value, w.gradient, box, o);
+    r = mesh::mesh_region_boundary(w.value, w.gradient, box, o);
     benchmark::DoNotOptimize(r.mesh.triangles.data());
   }
   report(state, r);

@@ -13,7 +13,7 @@ gtest_discover_tests(pmloci_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli"
 # the implicit functions of pmloci::loci.
 add_executable(pmloci_export_cli_tests export_cli_test.cpp)
 target_link_libraries(pmloci_export_cli_tests PRIVATE
-  pmloci::geometry_exact pmloci::loci GTest::gtest_main pmloci_warnings)
+  pmloci::mesh pmloci::loci CGAL::CGAL nlohmann_json::nlohmann_json GTest::gtest_main pmloci_warnings)
 target_compile_definitions(pmloci_export_cli_tests PRIVATE
   PMLOCI_CLI_PATH="$<TARGET_FILE:pmloci>"
   PMLOCI_DATA_DIR="${PMLOCI_DATA_DIR}")

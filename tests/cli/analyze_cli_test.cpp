@@ -142,7 +142,7 @@ TEST_F(AnalyzeOutput, ReportLinksEverything) {
   }
   EXPECT_NE(html.find("pmloci 0.1.0"), std::string::npos);
   EXPECT_NE(html.find(kPrototype), std::string::npos);
-  EXPECT_NE(html.find("(10, 10, 10) deg (default"), std::string::npos);
+  EXPECT_NE(html.find("(10, 30, 30) deg (default"), std::string::npos);
 }
 
 // Oracle: the generated family kernel. The prototype's vectors are the equilateral family with

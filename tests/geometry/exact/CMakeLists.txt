@@ -6,7 +6,6 @@ add_executable(pmloci_geometry_exact_tests
   line_variety_test.cpp
   mechanism_singularity_test.cpp
   type2_predicate_test.cpp
-  surface_mesh_test.cpp
   exact_shell_section_test.cpp)
 target_link_libraries(pmloci_geometry_exact_tests PRIVATE
   pmloci::geometry_exact pmloci::loci GTest::gmock GTest::gtest_main pmloci_warnings)

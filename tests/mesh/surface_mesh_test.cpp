@@ -1,5 +1,5 @@
-// Tests of the CGAL mesher (geometry/exact/surface_mesh.hpp) and the mesh files
-// (geometry/exact/mesh_io.hpp) on surfaces with closed-form oracles: a sphere (volume 4/3 pi R^3,
+// Tests of the CGAL mesher (mesh/surface_mesh.hpp) and the mesh files
+// (mesh/mesh_io.hpp) on surfaces with closed-form oracles: a sphere (volume 4/3 pi R^3,
 // area 4 pi R^2), a plane cut by a ball (area of the disk pi (R^2 - d^2)), a cylinder cut by a
 // box (lateral area 2 pi r h), a lens of two balls with a sharp edge (volume pi (4R + d)(2R - d)^2
 // / 12) and, with its edge circle protected, the same lens and a ball cut by a plane (cap volume
@@ -21,13 +21,14 @@
 
 #include <Eigen/Geometry>
 
-#include "geometry/exact/mesh_io.hpp"
-#include "geometry/exact/surface_mesh.hpp"
+#include "mesh/mesh_io.hpp"
+#include "mesh/surface_mesh.hpp"
+#include "tests/mesh/mesh_reader.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using namespace pmloci::geometry::exact;
+using namespace pmloci::mesh;
 using Eigen::Vector3d;
 
 struct Sphere {
@@ -104,8 +105,8 @@ TEST(SurfaceMesh, SphereIsClosedOutwardOnTheSurfaceWithTheVolumeOfTheBall) {
   EXPECT_GT(r.quality.volume, volume * (1.0 - 3.0 * t / s.r));
   EXPECT_NEAR(r.quality.area, 4.0 * M_PI * s.r * s.r, 4.0 * M_PI * s.r * s.r * 2.0 * t / s.r);
   EXPECT_EQ(r.repairs.unprojected_vertices, 0u);
-  EXPECT_EQ(r.repairs.non_manifold_split, 0u);
-  EXPECT_TRUE(r.repairs.soup_orientable);
+  EXPECT_EQ(r.repairs.singular_faces_removed, 0u);
+  EXPECT_EQ(r.repairs.self_intersecting_removed, 0u);
   // Euler characteristic of a sphere: V - E + F = 2 with E = 3F/2.
   EXPECT_EQ(static_cast<long>(r.quality.vertices) - static_cast<long>(r.quality.triangles) / 2, 2);
 }
@@ -411,10 +412,10 @@ TEST(SurfaceMesh, BadOptionsThrowNamingTheField) {
   EXPECT_THROW(parse_mesh_format("stlx"), std::invalid_argument);
 }
 
-// Every format, read back with CGAL: the same triangles, coordinates = scale * internal (binary
+// Every format, read back with the independent reader of mesh_reader.hpp: the same triangles, coordinates = scale * internal (binary
 // STL: within binary32 rounding), closed and outward, every vertex on the sphere; a second write
 // gives the same bytes.
-TEST(MeshIo, EveryFormatReadsBackWithCgalInTheOutputUnit) {
+TEST(MeshIo, EveryFormatReadsBackInTheOutputUnit) {
   const Sphere s{{0.01, 0.02, 0.03}, 0.3};
   const SurfaceMeshResult r = sphere_mesh(s, 4e-3);
   ASSERT_GT(r.mesh.triangles.size(), 100u);
@@ -433,9 +434,15 @@ TEST(MeshIo, EveryFormatReadsBackWithCgalInTheOutputUnit) {
     const std::string bytes = write_mesh(r.mesh, f, 1e3, comments);
     EXPECT_EQ(bytes, write_mesh(r.mesh, f, 1e3, comments));
     write_bytes(path, bytes);
-    const TriangleMesh back = read_mesh(path.string());
+    const pmloci::test::ReadMesh raw = pmloci::test::read_any_mesh(path.string());
+    const TriangleMesh back{raw.v, raw.f};
     ASSERT_EQ(back.triangles.size(), r.mesh.triangles.size());
-    ASSERT_EQ(back.vertices.size(), r.mesh.vertices.size());
+    if (f != MeshFormat::stl_binary && f != MeshFormat::stl_ascii) {
+      ASSERT_EQ(back.vertices.size(), r.mesh.vertices.size());
+    }
+    // The library's own parser of its files (the export's verification) agrees.
+    const TriangleMesh parsed = read_mesh_bytes(bytes, f);
+    ASSERT_EQ(parsed.triangles.size(), back.triangles.size());
     const bool single = f == MeshFormat::stl_binary;
     // Text formats and binary64 keep the doubles exactly; STL binary32 is exact to 2^-24.
     for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t) {
@@ -451,7 +458,7 @@ TEST(MeshIo, EveryFormatReadsBackWithCgalInTheOutputUnit) {
     }
     const MeshQuality q = check_mesh(
         back, [mm](const Vector3d& p) { return mm.value(p); },
-        [mm](const Vector3d& p) { return mm.gradient(p); }, true);
+        [mm](const Vector3d& p) { return mm.gradient(p); }, {}, {}, 4.0, true);
     expect_clean(q, true);
     // mm: the projection's precision is 1e-6 x the 4 mm tolerance; binary32 adds ~3e-5 mm.
     EXPECT_LE(q.max_vertex_distance, single ? 1e-3 : 4e-6 * 1.01);
@@ -466,7 +473,10 @@ TEST(MeshIo, BadArgumentsThrow) {
   m.triangles = {{0, 1, 2}};
   EXPECT_THROW(write_mesh(m, MeshFormat::obj, 0.0, {}), std::invalid_argument);
   EXPECT_THROW(write_mesh(m, MeshFormat::obj, 1.0, {"two\nlines"}), std::invalid_argument);
-  EXPECT_THROW(read_mesh("/nonexistent/file.stl"), std::runtime_error);
+  EXPECT_THROW(read_mesh_bytes("solid?", MeshFormat::stl_binary), std::invalid_argument);
+  EXPECT_EQ(mesh_format_from_extension("a/b.STL"), MeshFormat::stl_binary);
+  EXPECT_EQ(mesh_format_from_extension("a.ply"), MeshFormat::ply_ascii);
+  EXPECT_FALSE(mesh_format_from_extension("a.stl/b").has_value());
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #pragma once
 /// \file mesh_io.hpp
-/// Deterministic writers of triangle meshes for CAD (binary and ASCII STL, OBJ, PLY, OFF) and a
-/// reader through CGAL::IO (used to check the files). The writers scale the coordinates from
+/// Deterministic writers of triangle meshes for CAD (binary and ASCII STL, OBJ, PLY, OFF). The writers scale the coordinates from
 /// the internal unit (metres) to the output unit and print every number in one fixed format:
 /// the shortest decimal text that reads back to the same double (std::to_chars) for the text
 /// formats, IEEE 754 little-endian binary32 (STL) or binary64 (PLY) for the binary ones. The
@@ -12,12 +11,13 @@
 /// (STL: the 80-byte header or the `solid` name line; OBJ, PLY, OFF: `#`/`comment` lines) state
 /// the unit and the tolerance.
 
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "geometry/exact/surface_mesh.hpp"
+#include "mesh/surface_mesh.hpp"
 
-namespace pmloci::geometry::exact {
+namespace pmloci::mesh {
 
 /// Output formats of write_mesh().
 enum class MeshFormat {
@@ -39,12 +39,20 @@ std::string to_string(MeshFormat format);
 /// for millimetres from metres), > 0. @param comments lines written as comments (ASCII, no
 /// newlines); for binary STL they are joined with "; " and cut to the 80-byte header.
 /// @throws std::invalid_argument for a non-finite coordinate, a bad index or a bad scale.
+/// The file name extension of a format: ".stl" (both STL), ".obj", ".ply" (both PLY), ".off".
+std::string mesh_file_extension(MeshFormat format);
+
+/// The format a file name's extension implies (".stl" binary STL, ".obj", ".ply" ASCII PLY,
+/// ".off"; case-insensitive), or std::nullopt for another extension.
+std::optional<MeshFormat> mesh_format_from_extension(const std::string& path);
+
+/// Parses the bytes of a file written by write_mesh() (any of its formats; the coordinates in
+/// the file's unit), for the verification of what is about to be written. Not a general reader:
+/// the tests read files with a reader of their own.
+/// @throws std::invalid_argument if the bytes are not such a file.
+TriangleMesh read_mesh_bytes(const std::string& bytes, MeshFormat format);
+
 std::string write_mesh(const TriangleMesh& mesh, MeshFormat format, double scale,
                        const std::vector<std::string>& comments);
 
-/// Reads a mesh file with CGAL::IO::read_polygon_soup (format from the extension: .stl, .obj,
-/// .ply, .off), in the file's units; STL points are merged when identical. Only triangles are
-/// accepted. @throws std::runtime_error if the file cannot be read.
-TriangleMesh read_mesh(const std::string& path);
-
-}  // namespace pmloci::geometry::exact
+}  // namespace pmloci::mesh

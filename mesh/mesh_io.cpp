@@ -1,20 +1,20 @@
-#include "geometry/exact/mesh_io.hpp"
+#include "mesh/mesh_io.hpp"
 
 #include <Eigen/Geometry>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/polygon_soup_io.h>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cctype>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 #include "geometry/check.hpp"
 
-namespace pmloci::geometry::exact {
+namespace pmloci::mesh {
 
 namespace {
 
@@ -42,11 +42,6 @@ void put_f64(std::string& out, double d) {
   put_u64(out, u);
 }
 
-std::string joined(const std::vector<std::string>& comments, const std::string& separator) {
-  std::string s;
-  for (std::size_t k = 0; k < comments.size(); ++k) s += (k ? separator : "") + comments[k];
-  return s;
-}
 
 }  // namespace
 
@@ -109,7 +104,7 @@ std::string write_mesh(const TriangleMesh& mesh, MeshFormat format, double scale
   std::string out;
   switch (format) {
     case MeshFormat::stl_binary: {
-      std::string header = "pmloci binary STL; " + joined(comments, "; ");
+      std::string header = comments.empty() ? std::string("pmloci binary STL") : comments.front();
       header.resize(80, ' ');
       out += header;
       put_u32(out, static_cast<std::uint32_t>(mesh.triangles.size()));
@@ -125,7 +120,17 @@ std::string write_mesh(const TriangleMesh& mesh, MeshFormat format, double scale
       break;
     }
     case MeshFormat::stl_ascii: {
-      const std::string name = "pmloci " + joined(comments, "; ");
+      // The name line holds the summary (first comment) only, without the format's keywords
+      // (readers that scan tokens would take "vertex" in a name for a vertex).
+      std::string name;
+      std::istringstream words(comments.empty() ? std::string("pmloci") : comments.front());
+      for (std::string w; words >> w;) {
+        for (const char* k : {"solid", "endsolid", "facet", "endfacet", "normal", "outer", "loop",
+                              "endloop", "vertex"}) {
+          if (w == k) w = "_" + w;
+        }
+        name += (name.empty() ? "" : " ") + w;
+      }
       out += "solid " + name + "\n";
       for (const auto& t : mesh.triangles) {
         const Eigen::Vector3d nrm = normal(t);
@@ -189,21 +194,161 @@ std::string write_mesh(const TriangleMesh& mesh, MeshFormat format, double scale
   return out;
 }
 
-TriangleMesh read_mesh(const std::string& path) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<K::Point_3> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  if (!CGAL::IO::read_polygon_soup(path, points, polygons)) {
-    throw std::runtime_error(path + ": CGAL::IO::read_polygon_soup could not read the file");
+std::string mesh_file_extension(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::stl_binary:
+    case MeshFormat::stl_ascii: return ".stl";
+    case MeshFormat::obj: return ".obj";
+    case MeshFormat::ply_ascii:
+    case MeshFormat::ply_binary: return ".ply";
+    case MeshFormat::off: return ".off";
   }
+  return ".stl";
+}
+
+std::optional<MeshFormat> mesh_format_from_extension(const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  const std::size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::nullopt;
+  std::string ext = path.substr(dot);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".stl") return MeshFormat::stl_binary;
+  if (ext == ".obj") return MeshFormat::obj;
+  if (ext == ".ply") return MeshFormat::ply_ascii;
+  if (ext == ".off") return MeshFormat::off;
+  return std::nullopt;
+}
+
+namespace {
+
+std::uint32_t get_u32(const std::string& b, std::size_t at) {
+  PMLOCI_CHECK_ARG(at + 4 <= b.size(), "read_mesh_bytes(): truncated file");
+  std::uint32_t v = 0;
+  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<std::size_t>(k)]);
+  return v;
+}
+
+template <class T>
+T get_raw(const std::string& b, std::size_t at) {
+  PMLOCI_CHECK_ARG(at + sizeof(T) <= b.size(), "read_mesh_bytes(): truncated file");
+  T v;
+  std::memcpy(&v, b.data() + at, sizeof(T));
+  return v;
+}
+
+}  // namespace
+
+TriangleMesh read_mesh_bytes(const std::string& bytes, MeshFormat format) {
   TriangleMesh m;
-  for (const K::Point_3& p : points) m.vertices.emplace_back(p.x(), p.y(), p.z());
-  for (const auto& poly : polygons) {
-    if (poly.size() != 3) throw std::runtime_error(path + ": a polygon is not a triangle");
-    m.triangles.push_back(
-        {static_cast<int>(poly[0]), static_cast<int>(poly[1]), static_cast<int>(poly[2])});
+  std::istringstream in(bytes);
+  std::string line;
+  auto tri = [&m](long a, long b, long c) {
+    const long n = static_cast<long>(m.vertices.size());
+    PMLOCI_CHECK_ARG(a >= 0 && b >= 0 && c >= 0 && a < n && b < n && c < n,
+                     "read_mesh_bytes(): vertex index out of range");
+    m.triangles.push_back({static_cast<int>(a), static_cast<int>(b), static_cast<int>(c)});
+  };
+  switch (format) {
+    case MeshFormat::stl_binary: {
+      const std::uint32_t n = get_u32(bytes, 80);
+      PMLOCI_CHECK_ARG(bytes.size() == 84 + 50 * static_cast<std::size_t>(n),
+                       "read_mesh_bytes(): binary STL size does not match its triangle count");
+      for (std::uint32_t f = 0; f < n; ++f) {
+        const std::size_t at = 84 + 50 * static_cast<std::size_t>(f) + 12;
+        for (int v = 0; v < 3; ++v) {
+          Eigen::Vector3d p;
+          for (int k = 0; k < 3; ++k) {
+            p[k] = get_raw<float>(bytes, at + static_cast<std::size_t>(12 * v + 4 * k));
+          }
+          m.vertices.push_back(p);
+        }
+        tri(3L * f, 3L * f + 1, 3L * f + 2);
+      }
+      return m;
+    }
+    case MeshFormat::stl_ascii: {
+      std::string word;
+      while (in >> word) {
+        if (word != "vertex") continue;
+        Eigen::Vector3d p;
+        in >> p.x() >> p.y() >> p.z();
+        PMLOCI_CHECK_ARG(static_cast<bool>(in), "read_mesh_bytes(): bad STL vertex");
+        m.vertices.push_back(p);
+        if (m.vertices.size() % 3 == 0) {
+          const long n = static_cast<long>(m.vertices.size());
+          tri(n - 3, n - 2, n - 1);
+        }
+      }
+      return m;
+    }
+    case MeshFormat::obj: {
+      while (std::getline(in, line)) {
+        std::istringstream l(line);
+        std::string tag;
+        l >> tag;
+        if (tag == "v") {
+          Eigen::Vector3d p;
+          l >> p.x() >> p.y() >> p.z();
+          m.vertices.push_back(p);
+        } else if (tag == "f") {
+          long a = 0, b = 0, c = 0;
+          l >> a >> b >> c;
+          tri(a - 1, b - 1, c - 1);
+        }
+      }
+      return m;
+    }
+    case MeshFormat::off:
+    case MeshFormat::ply_ascii:
+    case MeshFormat::ply_binary: {
+      long nv = -1, nf = -1;
+      std::size_t body = 0;
+      if (format == MeshFormat::off) {
+        while (std::getline(in, line)) {
+          if (line.empty() || line[0] == '#' || line == "OFF") continue;
+          std::istringstream(line) >> nv >> nf;
+          break;
+        }
+      } else {
+        while (std::getline(in, line)) {
+          std::istringstream l(line);
+          std::string a, b;
+          long n = 0;
+          l >> a >> b >> n;
+          if (a == "element" && b == "vertex") nv = n;
+          if (a == "element" && b == "face") nf = n;
+          if (a == "end_header") break;
+        }
+        body = static_cast<std::size_t>(in.tellg());
+      }
+      PMLOCI_CHECK_ARG(nv >= 0 && nf >= 0, "read_mesh_bytes(): no vertex/face counts");
+      if (format == MeshFormat::ply_binary) {
+        std::size_t at = body;
+        for (long v = 0; v < nv; ++v, at += 24) {
+          m.vertices.emplace_back(get_raw<double>(bytes, at), get_raw<double>(bytes, at + 8),
+                                  get_raw<double>(bytes, at + 16));
+        }
+        for (long f = 0; f < nf; ++f, at += 13) {
+          PMLOCI_CHECK_ARG(at < bytes.size() && bytes[at] == 3, "read_mesh_bytes(): not a triangle");
+          tri(get_u32(bytes, at + 1), get_u32(bytes, at + 5), get_u32(bytes, at + 9));
+        }
+        return m;
+      }
+      for (long v = 0; v < nv; ++v) {
+        Eigen::Vector3d p;
+        in >> p.x() >> p.y() >> p.z();
+        m.vertices.push_back(p);
+      }
+      for (long f = 0; f < nf; ++f) {
+        long k = 0, a = 0, b = 0, c = 0;
+        in >> k >> a >> b >> c;
+        PMLOCI_CHECK_ARG(static_cast<bool>(in) && k == 3, "read_mesh_bytes(): not a triangle");
+        tri(a, b, c);
+      }
+      return m;
+    }
   }
   return m;
 }
 
-}  // namespace pmloci::geometry::exact
+}  // namespace pmloci::mesh
