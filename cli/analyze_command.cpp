@@ -717,6 +717,7 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
                                 std::to_string(q.components) + " component(s), max vertex "
                                 "distance " + number_text(q.max_vertex_distance * scale) + " " +
                                 len + " (sidecar " + name + ".json)");
+      report.add_file(name + ".json", "sidecar of " + name + ": metadata and every check");
       meshes.push_back({{"file", name}, {"sidecar", name + ".json"}, {"what", what},
                         {"triangles", q.triangles}, {"closed", q.closed}, {"oriented", q.oriented},
                         {"tolerance", tolerance * scale}});

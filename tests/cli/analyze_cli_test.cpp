@@ -159,7 +159,8 @@ TEST_F(AnalyzeOutput, EquationsAndConicMatchTheFamilyKernel) {
   EXPECT_NE(hpp.find("template <class Scalar>"), std::string::npos);
   pmloci::geometry::Mechanism m = pmloci::geometry::load_mechanism(kPrototype);
   m.family = pmloci::geometry::EquilateralFamily{0.280, 0.120 * std::sqrt(3.0), 0, 45 * kDeg};
-  const Eigen::Matrix3d Q = pmloci::geometry::rotation_from_euler({10 * kDeg, 10 * kDeg, 10 * kDeg});
+  // The figures' default orientation, mesh::default_orientation_deg() = (10, 30, 30) deg.
+  const Eigen::Matrix3d Q = pmloci::geometry::rotation_from_euler({10 * kDeg, 30 * kDeg, 30 * kDeg});
   const pmloci::loci::Conic5a k = pmloci::loci::conic_5a(m, Q);
   const json& conic = j["type2_loci"]["conic_5a"];
   EXPECT_NEAR(conic["delta_normalised"].get<double>(), k.delta_normalised,
