@@ -57,6 +57,7 @@ include(cmake/PmlociInstall.cmake)
 
 add_subdirectory(geometry)
 add_subdirectory(loci)
+add_subdirectory(mesh)
 add_subdirectory(stiffness)
 add_subdirectory(dynamics)
 add_subdirectory(plotting)
@@ -72,7 +73,7 @@ if(PMLOCI_BUILD_PYTHON AND Python3_FOUND AND pybind11_FOUND AND TARGET pmloci_cl
 endif()
 
 add_library(pmloci_all INTERFACE)
-target_link_libraries(pmloci_all INTERFACE pmloci::geometry pmloci::loci pmloci::plotting)
+target_link_libraries(pmloci_all INTERFACE pmloci::geometry pmloci::loci pmloci::mesh pmloci::plotting)
 add_library(pmloci::pmloci ALIAS pmloci_all)
 set_target_properties(pmloci_all PROPERTIES EXPORT_NAME pmloci)
 install(TARGETS pmloci_all EXPORT pmlociTargets)

@@ -17,8 +17,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/mesh_export.hpp"
-#include "geometry/exact/surface_mesh.hpp"
+#include "mesh/cad_mesh.hpp"
 #include "geometry/mechanism_io.hpp"
 #include "report/analysis.hpp"
 #include "report/file_output.hpp"
@@ -48,17 +47,28 @@ extern "C" void on_stop_signal(int signo) {
   g_cancel.store(true);
 }
 
-/// The CAD meshes of the report: `pmloci export`'s mesher and file comments.
+/// The CAD meshes of the report: `pmloci export`'s mesher (mesh/cad_mesh.hpp), its checks and
+/// file comments. @throws std::exception when the mesh cannot be made or fails a check.
 report::CadMesh report_mesh(const report::CadMeshJob& job) {
-  CadMeshRequest request;
+  mesh::CadMeshRequest request;
   request.what = job.what;
   request.Q = job.Q;
   request.options.tolerance = job.tolerance;
+  request.options.max_triangles = mesh::kDefaultMaxTriangles;
+  mesh::CadMesh made = mesh::mesh_for_cad(*job.mechanism, request);
+  for (const mesh::MeshCheck& check : made.checks) {
+    if (!check.passed) throw std::runtime_error("mesh check failed: " + check.name);
+  }
+  mesh::CadMeshInfo info;
+  info.what = job.what;
+  info.mechanism_name = job.mechanism->name;
+  info.unit = job.unit;
+  info.scale = 1.0 / geometry::metres_per(geometry::parse_length_unit(job.unit));
+  info.clip_text = "the workspace solid (leg lengths (3.3)), z >= 0";
+  info.tolerance = made.tolerance;
   report::CadMesh out;
-  out.mesh = mesh_for_cad(*job.mechanism, request);
-  const double scale = 1.0 / geometry::metres_per(geometry::parse_length_unit(job.unit));
-  out.comments = cad_mesh_comments(job.what, job.unit, job.tolerance * scale,
-                                   job.mechanism->name, job.orientation_text, "workspace");
+  out.mesh = std::move(made.result);
+  out.comments = mesh::cad_mesh_comments(info);
   return out;
 }
 

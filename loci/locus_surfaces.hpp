@@ -13,7 +13,7 @@
 ///   intersection of regions as the max of their functions;
 /// - the sharp edges of the workspace (shells, optionally cut by the floor and a box): the
 ///   curves where two of its boundary surfaces meet, as polylines for the feature protection of
-///   the mesher (geometry/exact/surface_mesh.hpp).
+///   the mesher (mesh/surface_mesh.hpp).
 ///
 /// The basis rows are affine in p (each direction h_i, u_i, s_i or k is affine in
 /// s_i = p + Q b_i - p_i0 and each moment is Q b_i x direction), so the basis matrix is

@@ -15,7 +15,7 @@ add_library(pmloci::report ALIAS pmloci_report)
 target_include_directories(pmloci_report PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/pmloci>)
 target_link_libraries(pmloci_report
-  PUBLIC pmloci::geometry pmloci::geometry_exact pmloci::loci pmloci::plotting
+  PUBLIC pmloci::geometry pmloci::geometry_exact pmloci::mesh pmloci::loci pmloci::plotting
          nlohmann_json::nlohmann_json
   PRIVATE pmloci::symbolic pmloci_warnings)
 target_compile_definitions(pmloci_report PRIVATE PMLOCI_VERSION="${PROJECT_VERSION}")

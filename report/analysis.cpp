@@ -13,7 +13,7 @@
 #include "geometry/exact/exact_line.hpp"
 #include "geometry/exact/line_variety.hpp"
 #include "geometry/exact/mechanism_singularity.hpp"
-#include "geometry/exact/mesh_io.hpp"
+#include "mesh/mesh_io.hpp"
 #include "geometry/jacobians.hpp"
 #include "geometry/orientation.hpp"
 #include "loci/coupled_workspace.hpp"
@@ -723,7 +723,7 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
         results.notes.push_back(note);
         continue;
       }
-      const ex::MeshQuality& q = mesh.mesh.quality;
+      const mesh::MeshQuality& q = mesh.mesh.quality;
       if (q.triangles == 0) {
         report.add_text(what + ": the surface does not meet the workspace (no mesh).");
         continue;
@@ -731,7 +731,7 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
       const std::string name = "mesh_" + what + ".stl";
       write_file_atomically(
           (fs::path(dir) / name).string(),
-          ex::write_mesh(mesh.mesh.mesh, ex::MeshFormat::stl_binary, scale, mesh.comments));
+          mesh::write_mesh(mesh.mesh.mesh, mesh::MeshFormat::stl_binary, scale, mesh.comments));
       report.add_file(name, std::to_string(q.triangles) + " triangles, " +
                                 (q.closed ? "closed" : "open") + ", " +
                                 std::to_string(q.components) + " component(s), max vertex "

@@ -37,7 +37,7 @@
 
 #include <Eigen/Core>
 
-#include "geometry/exact/surface_mesh.hpp"
+#include "mesh/surface_mesh.hpp"
 #include "geometry/inverse_kinematics.hpp"
 #include "geometry/mechanism.hpp"
 #include "geometry/units.hpp"
@@ -68,7 +68,7 @@ struct CadMeshJob {
 
 /// A mesh for the report and the comment lines of its file.
 struct CadMesh {
-  geometry::exact::SurfaceMeshResult mesh;
+  mesh::SurfaceMeshResult mesh;
   std::vector<std::string> comments;
 };
 

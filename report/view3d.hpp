@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "geometry/exact/surface_mesh.hpp"
+#include "mesh/surface_mesh.hpp"
 
 namespace pmloci::report {
 
@@ -19,7 +19,7 @@ struct ViewSurface {
   std::string name;    ///< shown next to its check box
   std::string colour;  ///< "#rrggbb"
   double opacity = 1.0;
-  geometry::exact::TriangleMesh mesh;  ///< [m]
+  mesh::TriangleMesh mesh;  ///< [m]
 };
 
 /// One set of polylines of the view (e.g. the sections at one height).
