@@ -248,8 +248,9 @@ json read_json_file(const std::string& path, const JsonLimits& limits) {
   if (size > limits.max_bytes) throw InputFileError(path, "", size_problem(size, limits));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputFileError(path, "", "cannot be opened for reading");
-  // Read at most one byte beyond the limit, in case the file grew since its size was taken.
-  std::string text(limits.max_bytes + 1, '\0');
+  // Read one byte beyond the size taken (a file that grew since is then too large or invalid);
+  // never a buffer of the whole limit (10 ms per read under ASan for 1 MiB).
+  std::string text(static_cast<std::size_t>(size) + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw InputFileError(path, "", "could not be read");
   text.resize(static_cast<std::size_t>(in.gcount()));
