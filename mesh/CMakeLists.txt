@@ -15,3 +15,5 @@ target_compile_definitions(pmloci_mesh PRIVATE PMLOCI_VERSION="${PROJECT_VERSION
 target_link_libraries(pmloci_mesh
   PUBLIC pmloci::geometry pmloci::loci
   PRIVATE pmloci::geometry_exact CGAL::CGAL nlohmann_json::nlohmann_json pmloci_warnings)
+
+pmloci_install_module(pmloci_mesh mesh)
