@@ -64,6 +64,7 @@ Subject subject(const std::string& label, const geometry::Mechanism& m, Actuatio
                            std::to_string(::getpid()) + ".loci.json";
   {
     nlohmann::json j;
+    j["mechanism_fingerprint"] = "written by this test";  // required by the table reader
     j[c == ActuationCase::case1 ? "case1" : "case2"] =
         symbolic::locus_table_json(symbolic::make_locus_table(d, sc));
     std::ofstream(path) << j.dump();

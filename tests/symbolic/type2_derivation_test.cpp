@@ -133,6 +133,7 @@ TEST(Type2Derivation, NumericMechanismsMatchDoubleDeterminant) {
       const std::string path = ::testing::TempDir() + "/pmloci_table_test.loci.json";
       {
         nlohmann::json j;
+        j["mechanism_fingerprint"] = "written by this test";  // required by the table reader
         j[c == ActuationCase::case1 ? "case1" : "case2"] = locus_table_json(make_locus_table(d, c));
         std::ofstream(path) << j.dump();
       }
