@@ -13,6 +13,7 @@
 #include "geometry/exact/exact_line.hpp"
 #include "geometry/exact/line_variety.hpp"
 #include "geometry/exact/mechanism_singularity.hpp"
+#include "mesh/cad_mesh.hpp"
 #include "mesh/mesh_io.hpp"
 #include "geometry/jacobians.hpp"
 #include "geometry/orientation.hpp"
@@ -279,7 +280,6 @@ std::vector<const pl::Polyline3*> at_height(const pl::SceneLayer& layer, double 
 
 
 /// Tolerance of the report's CAD meshes, relative to the workspace box diagonal.
-constexpr double kReportMeshRelativeTolerance = 2e-3;
 
 /// The report's remark on delta of the captions of Figs. 4.3 and 4.4 (README, "δ of Figs.
 /// 4.3-4.5").
@@ -679,12 +679,12 @@ FigureResults write_analysis_figures(const FigureInputs& in, const std::string& 
     results.notes.push_back("CAD meshes not computed: no mesher given");
   } else if (volume.volume > 0.0) {
     const lc::AxisBox box = lc::shell_workspace_bounds(shells);
-    const double tolerance = kReportMeshRelativeTolerance * (box.max - box.min).norm();
+    const double tolerance = mesh::default_tolerance(box);
     const double scale = 1.0 / g::metres_per(in.units.length);
     report.add_section("CAD meshes",
                        "Binary STL in " + len + " at " + orientation_text + ", tolerance " +
                            number_text(tolerance * scale) + " " + len +
-                           " (Mesh_3 facet distance; " + number_text(kReportMeshRelativeTolerance) +
+                           " (Mesh_3 facet distance; " + number_text(mesh::kDefaultRelativeTolerance) +
                            " of the workspace box diagonal); the loci clipped to the workspace, "
                            "the workspace cut by z >= 0 (3.8) with its sharp edges protected; "
                            "every other vertex projected onto its surface. For other tolerances, "
@@ -975,8 +975,10 @@ void write_outputs(const AnalysisOptions& options, const std::vector<ListedPose>
       in.figure_orientation = poses.front().pose.Q;
       in.figure_angles = *options.orientation;
     } else {
+      // The default of pmloci export (mesh/cad_mesh.hpp), so that each mesh of the report is
+      // reproduced by export with its defaults.
       const double deg = M_PI / 180.0;
-      const double* o = kOrientationsDeg[1];
+      const std::array<double, 3> o = mesh::default_orientation_deg();
       in.figure_orientation = g::rotation_from_euler({o[0] * deg, o[1] * deg, o[2] * deg});
       in.figure_angles = {out_angle(o[0] * deg, units), out_angle(o[1] * deg, units),
                           out_angle(o[2] * deg, units)};

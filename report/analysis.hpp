@@ -11,7 +11,7 @@
 /// The pose list: positions z in {200, 300, 400} mm above the base, (x, y) in {(0, 0), (50, 0),
 /// (0, 50), (-50, -50)} mm, each at the orientations (standard Euler angles (1.1))
 /// (phi, theta, psi) = (15, 0, 0) deg and (10, 10, 10) deg; 24 poses. `orientation` replaces the
-/// two orientations by one, which is also the orientation of the figures (default (10, 10, 10)
+/// two orientations by one, which is also the orientation of the figures (default (10, 30, 30)
 /// deg).
 ///
 /// DIR is replaced in one step: everything is written into a staging directory next to it
@@ -84,7 +84,7 @@ struct AnalysisOptions {
   EulerConvention euler = EulerConvention::standard;  ///< of the orientations in and out
   /// One orientation (phi, theta, psi) in `units.angle` and convention `euler` that replaces the
   /// two of the pose list and is the figures' orientation; empty: the two defaults, figures at
-  /// (10, 10, 10) deg.
+  /// mesh::default_orientation_deg() = (10, 30, 30) deg, the default of `pmloci export`.
   std::optional<std::array<double, 3>> orientation;
   /// Characteristic length L of the dexterity index [m] (finite, > 0).
   double characteristic_length = 0.0;

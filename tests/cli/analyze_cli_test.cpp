@@ -164,8 +164,9 @@ TEST_F(AnalyzeOutput, EquationsAndConicMatchTheFamilyKernel) {
   const json j = json::parse(pt::read_file((out() / "analysis.json").string()));
   EXPECT_EQ(j["poses"].size(), 24u);
   const std::string tex = pt::read_file((out() / "prototype_table_3_1_type2.tex").string());
-  EXPECT_NE(tex.find("\\det_{1}"), std::string::npos);
-  EXPECT_NE(tex.find("\\det_{2}"), std::string::npos);
+  // Each case as its content factors times the primitive part, det_N = C_N P_N.
+  EXPECT_NE(tex.find("\\[ C_1 = "), std::string::npos);
+  EXPECT_NE(tex.find("\\[ P_2(x, y, z) = "), std::string::npos);
   const std::string hpp = pt::read_file((out() / "prototype_table_3_1_type2.gen.hpp").string());
   EXPECT_NE(hpp.find("template <class Scalar>"), std::string::npos);
   pmloci::geometry::Mechanism m = pmloci::geometry::load_mechanism(kPrototype);

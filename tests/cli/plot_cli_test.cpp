@@ -221,7 +221,10 @@ TEST(PlotCli, CoupledFigureIsTheCoupledWorkspace) {
       lc::coupled_workspace(m, 0, 0, lc::phi_average(m.family->b, m.family->r, m.family->alpha1));
   const std::size_t p = r.out.find("V2 = ");
   ASSERT_NE(p, std::string::npos) << r.out;
-  EXPECT_NEAR(std::stod(r.out.substr(p + 5)), w.volume, 1e-5 * w.volume);
+  // Printed in the file's units, mm * deg^2 (1 m rad^2 = 1e3 mm * (180/pi)^2 deg^2).
+  const double mm_deg2 = 1e3 * (180 / M_PI) * (180 / M_PI);
+  EXPECT_NEAR(std::stod(r.out.substr(p + 5)), w.volume * mm_deg2, 1e-5 * w.volume * mm_deg2);
+  EXPECT_NE(r.out.find("mm*deg^2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(std::to_string(w.sections.size()) + " z-sections"), std::string::npos);
   for (const std::string ext : {".svg", ".png", ".gp", ".dat"}) {
     EXPECT_TRUE(fs::is_regular_file(dir / ("coupled_workspace" + ext))) << ext;
@@ -259,7 +262,7 @@ TEST(PlotCli, CoupledFigureIsTheCoupledWorkspace) {
   const lc::CoupledWorkspace w2 = lc::coupled_workspace(m, 0.020, 0, 10 * kDeg, o);
   const std::size_t p2 = r2.out.find("V2 = ");
   ASSERT_NE(p2, std::string::npos);
-  EXPECT_NEAR(std::stod(r2.out.substr(p2 + 5)), w2.volume, 1e-5 * w2.volume);
+  EXPECT_NEAR(std::stod(r2.out.substr(p2 + 5)), w2.volume * mm_deg2, 1e-5 * w2.volume * mm_deg2);
 }
 
 }  // namespace

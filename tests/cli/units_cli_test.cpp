@@ -113,8 +113,9 @@ TEST_F(UnitsCli, ExportDefaultOrientationIsTenThirtyThirtyDegrees) {
   const Pair p = run("export", {"--what", "workspace", "--format", "off", "--tolerance", "5"},
                      {"--what", "workspace", "--format", "off", "--tolerance", "0.005"}, "w.off");
   const std::string a = read_text(dir_ / "mm_w.off"), b = read_text(dir_ / "si_w.off");
-  EXPECT_TRUE(contains(a, "(10, 30, 30) deg")) << a.substr(0, 600);
-  EXPECT_TRUE(contains(b, "(0.174533, 0.523599, 0.523599) rad")) << b.substr(0, 600);
+  // The default is stated in its own unit, degrees, in both files.
+  EXPECT_TRUE(contains(a, "(10,30,30 deg)")) << a.substr(0, 600);
+  EXPECT_TRUE(contains(b, "(10,30,30 deg)")) << b.substr(0, 600);
   const RunResult m = run_cli({"export", kOptimum1, "--what", "workspace", "--format", "off", "--tolerance", "5",
                                "--euler", "modified", "--out", (dir_ / "mod.off").string()});
   ASSERT_EQ(m.exit_code, 0) << describe(m);
