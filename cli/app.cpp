@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/output_files.hpp"
 #include "geometry/mechanism_io.hpp"
@@ -122,6 +123,23 @@ int run_app(CLI::App& app, int argc, char** argv, const char* program) {
     std::cerr << program << ": error: unknown exception\n";
     return kExitFailure;
   }
+}
+
+void add_all_commands(CLI::App& app) {
+  add_ik_command(app);
+  add_jacobian_command(app);
+  add_fk_command(app);
+  add_analyze_command(app);
+  add_derive_command(app);
+  add_classify_command(app);
+  add_plot_command(app);
+  add_dexterity_command(app);
+  add_stiffness_command(app);
+  add_workspace_command(app);
+  add_sweep_command(app);
+  add_export_command(app);
+  add_sections_command(app);
+  add_dynamics_commands(app);
 }
 
 }  // namespace pmloci::cli

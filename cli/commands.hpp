@@ -74,4 +74,7 @@ void add_dynamics_commands(CLI::App& app);
 /// locus (section 4.3.5), the conic type map, the singularity-free region around a position.
 void add_sections_command(CLI::App& app);
 
+/// Every subcommand above, in the order of `pmloci --help` (the tool and its argument fuzzer).
+void add_all_commands(CLI::App& app);
+
 }  // namespace pmloci::cli

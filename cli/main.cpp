@@ -20,19 +20,6 @@ int main(int argc, char** argv) {
       "pmloci"};
   app.set_version_flag("--version", cli::version_text());
   app.require_subcommand(1);
-  cli::add_ik_command(app);
-  cli::add_jacobian_command(app);
-  cli::add_fk_command(app);
-  cli::add_analyze_command(app);
-  cli::add_derive_command(app);
-  cli::add_classify_command(app);
-  cli::add_plot_command(app);
-  cli::add_dexterity_command(app);
-  cli::add_stiffness_command(app);
-  cli::add_workspace_command(app);
-  cli::add_sweep_command(app);
-  cli::add_export_command(app);
-  cli::add_sections_command(app);
-  cli::add_dynamics_commands(app);
+  cli::add_all_commands(app);
   return cli::run_app(app, argc, argv, "pmloci");
 }
